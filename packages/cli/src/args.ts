@@ -1,0 +1,31 @@
+import { parseArgs, type ParseArgsConfig } from 'node:util';
+import { CliError } from './output.ts';
+
+/** Parses a command's flags with node's parseArgs, turning its errors into one-line CLI errors. */
+export function parseFlags<T extends NonNullable<ParseArgsConfig['options']>>(args: string[], options: T) {
+  try {
+    return parseArgs({ args, options, allowPositionals: true, strict: true });
+  } catch (error) {
+    throw new CliError('', (error as Error).message.split('\n')[0]);
+  }
+}
+
+/** Reads `X,Y` as two finite numbers. */
+export function parsePoint(text: string | undefined, flag: string): [number, number] {
+  const parts = (text ?? '').split(',').map((part) => Number(part.trim()));
+  if (text === undefined || parts.length !== 2 || !parts.every(Number.isFinite)) {
+    throw new CliError('', `${flag} needs X,Y (two finite numbers, image pixels)`, 'BAD_COORDINATES');
+  }
+  return [parts[0], parts[1]];
+}
+
+/** Reads a finite number flag. */
+export function parseNumber(text: string | undefined, flag: string, fallback?: number): number {
+  if (text === undefined) {
+    if (fallback === undefined) throw new CliError('', `${flag} is required`);
+    return fallback;
+  }
+  const value = Number(text);
+  if (!Number.isFinite(value)) throw new CliError('', `${flag} needs a finite number, got "${text}"`);
+  return value;
+}

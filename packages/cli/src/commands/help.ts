@@ -1,0 +1,28 @@
+/** `hone --help`. */
+export const helpText = `hone — one picture of a 2D character becomes a puppet.
+
+Usage:
+  hone rig <picture|stroke.json> [-o rig.json] [--detail D] [--no-bends]
+      Find the contour, CDT, chordal axis and skeleton; print (or write) hone-rig JSON.
+  hone pick <rig.json> --at X,Y
+      Which part a click at X,Y moves: {bone, pivot, tip, triangles, fallback}.
+  hone pose <picture> --at X,Y --rotate DEG -o out.png [--detail D] [--no-bends]
+      The picture with the part picked at X,Y turned DEG degrees (clockwise on screen) about its pivot.
+  hone bench <pictures...> [--runs N]
+      Median milliseconds per pipeline stage and the sizes built, as JSON.
+
+Pictures: png, jpg, gif, webp, up to 4096×4096 pixels. Stroke files: {"points": [[x, y], ...]}.
+Coordinates are picture pixels, origin top-left, y down. --detail in [0, 1] (default 0.5).
+Errors print one line "hone <command>: <file>: <problem> [CODE]" and exit with status 1.
+`;
+
+/** Per-command help, shown by `hone <command> --help`. */
+export const commandHelp: Record<string, string> = Object.fromEntries(
+  ['rig', 'pick', 'pose', 'bench'].map((name) => [
+    name,
+    `${helpText
+      .split('\n')
+      .filter((line, i, lines) => line.startsWith(`  hone ${name}`) || (lines[i - 1]?.startsWith(`  hone ${name}`) ?? false))
+      .join('\n')}\n`,
+  ]),
+);

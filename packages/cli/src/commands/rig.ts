@@ -1,0 +1,16 @@
+import { rigToJson } from '@hone/core';
+import { parseFlags } from '../args.ts';
+import { rigInput } from '../io/rigInput.ts';
+import { writeFileAtomic } from '../io/writeFileAtomic.ts';
+import { CliError, type Output } from '../output.ts';
+import { rigFlags, rigOptionsFrom } from './rigOptions.ts';
+
+/** `hone rig <input> [-o rig.json] [--detail D] [--no-bends]`: writes the hone-rig JSON. */
+export async function runRig(args: string[], out: Output): Promise<void> {
+  const { values, positionals } = parseFlags(args, { output: { type: 'string', short: 'o' }, ...rigFlags });
+  if (positionals.length !== 1) throw new CliError('', 'rig takes one input: hone rig <picture-or-stroke.json> [-o rig.json]');
+  const { rig } = await rigInput(positionals[0], rigOptionsFrom(values));
+  const text = `${JSON.stringify(rigToJson(rig))}\n`;
+  if (values.output) await writeFileAtomic(values.output, text);
+  else out.stdout(text);
+}

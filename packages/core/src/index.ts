@@ -1,0 +1,25 @@
+// Hone's core: the pipeline as pure functions over plain data, in pipeline order.
+export * from './types.ts';
+export * from './errors.ts';
+export { computeMask, type MaskOptions, type MaskResult } from './mask/computeMask.ts';
+export { traceContours } from './contour/traceContours.ts';
+export { traceContour } from './contour/traceContour.ts';
+export { strokeToContour } from './stroke/strokeToContour.ts';
+export { simplifyContour } from './polygon/simplifyContour.ts';
+export { triangulatePolygon } from './triangulate/triangulatePolygon.ts';
+export { classifyTriangles } from './triangulate/classifyTriangles.ts';
+export { extractChordalAxis } from './axis/extractChordalAxis.ts';
+export { buildSkeleton, type SkeletonOptions } from './skeleton/buildSkeleton.ts';
+export { pickPart } from './pick/pickPart.ts';
+export { rotatePart } from './deform/rotatePart.ts';
+export { renderMesh } from './render/renderMesh.ts';
+export { posePicture } from './render/posePicture.ts';
+export { buildRig, buildRigFromStroke, defaultMaxPixels, type Rig, type RigOptions, type RigTimings } from './pipeline/buildRig.ts';
+export { rigToJson } from './io/rigToJson.ts';
+export { rigFromJson, type LoadedRig } from './io/rigFromJson.ts';
+export { triangleClassNames, type RigJson } from './io/rigJson.ts';
+export { checkContour } from './check/checkContour.ts';
+export { checkSimplePolygon } from './check/checkSimplePolygon.ts';
+export { checkTriMesh } from './check/checkTriMesh.ts';
+export { checkSkeleton } from './check/checkSkeleton.ts';
+export { signedArea } from './math/polygonArea.ts';

@@ -1,0 +1,57 @@
+import type { Rig } from '../pipeline/buildRig.ts';
+import { jointKindNames } from '../types.ts';
+import { triangleClassNames, type RigJson } from './rigJson.ts';
+
+/**
+ * Turns a rig into the plain `hone-rig` v1 JSON object (see `RigJson`), coordinates rounded to 1/1000 px.
+ * @example JSON.stringify(rigToJson(buildRig(picture)))
+ */
+export function rigToJson(rig: Rig): RigJson {
+  const { mesh, axis, skeleton } = rig;
+  const jointCount = skeleton.jointKinds.length;
+  const joints: RigJson['skeleton']['joints'] = [];
+  for (let j = 0; j < jointCount; j++) {
+    joints.push({
+      x: round(skeleton.joints[2 * j]),
+      y: round(skeleton.joints[2 * j + 1]),
+      kind: jointKindNames[skeleton.jointKinds[j]],
+      triangle: skeleton.jointTriangles[j],
+    });
+  }
+  const paths: number[][] = [];
+  for (let b = 0; b + 1 < skeleton.bonePathStarts.length; b++) {
+    paths.push(Array.from(skeleton.bonePaths.subarray(skeleton.bonePathStarts[b], skeleton.bonePathStarts[b + 1])));
+  }
+  return {
+    format: 'hone-rig',
+    version: 1,
+    width: rig.width,
+    height: rig.height,
+    source: rig.source,
+    contour: toPoints(rig.polygon.points),
+    holes: rig.holes.map((hole) => toPoints(hole.points)),
+    triangulation: {
+      vertices: toPoints(mesh.vertices),
+      triangles: toTuples(mesh.triangles, 3) as [number, number, number][],
+      classes: Array.from(mesh.classes, (c) => triangleClassNames[c]),
+    },
+    axis: { vertices: toPoints(axis.vertices), edges: toTuples(axis.edges, 2) as [number, number][] },
+    skeleton: { joints, bones: toTuples(skeleton.bones, 2) as [number, number][], paths },
+  };
+}
+
+function round(value: number): number {
+  return Math.round(value * 1000) / 1000;
+}
+
+function toPoints(flat: Float64Array): [number, number][] {
+  const out: [number, number][] = [];
+  for (let i = 0; i + 1 < flat.length; i += 2) out.push([round(flat[i]), round(flat[i + 1])]);
+  return out;
+}
+
+function toTuples(flat: ArrayLike<number>, size: number): number[][] {
+  const out: number[][] = [];
+  for (let i = 0; i + size <= flat.length; i += size) out.push(Array.from({ length: size }, (_, k) => flat[i + k]));
+  return out;
+}
