@@ -42,9 +42,9 @@ export interface Contour {
 
 /** The contours of one foreground piece: its outer boundary and the boundaries of its holes. */
 export interface ContourSet {
-  /** The outer boundary, counter-clockwise as seen on screen (y down): positive signed area in y-down coordinates is NOT assumed; use `signedArea`. */
+  /** The outer boundary: positive `signedArea` (shoelace on y-down coordinates), which is clockwise as seen on screen. */
   readonly outer: Contour;
-  /** Inner boundaries (holes), each a closed polygon. Kept as data even where later steps ignore them. */
+  /** Inner boundaries (holes), each a closed polygon with negative `signedArea`. Kept as data even where later steps ignore them. */
   readonly holes: readonly Contour[];
 }
 
@@ -63,7 +63,7 @@ export type TriangleClass = (typeof TriangleClass)[keyof typeof TriangleClass];
  * A triangle mesh, delaunator-style.
  * - `vertices`: `[x0, y0, ...]`, image pixels; `vertices.length / 2` vertices.
  * - `triangles`: 3 vertex ids per triangle, counter-clockwise on screen in a y-down frame
- *   (i.e. `orient2d` of the three, computed in y-down coordinates, is positive: (b-a)×(c-a) > 0).
+ *   (robust-predicates' `orient2d(a, b, c)` > 0, i.e. the cross product (b−a)×(c−a) < 0 in y-down pixel coordinates).
  * - `neighbors`: 3 per triangle; `neighbors[3t + k]` is the triangle across the edge from
  *   `triangles[3t + k]` to `triangles[3t + (k + 1) % 3]`, or `-1` when that edge lies on the contour.
  */

@@ -1,0 +1,212 @@
+import type { ChordalAxis, ClassifiedMesh, Skeleton } from '../types.ts';
+import { JointKind } from '../types.ts';
+import { HoneError } from '../errors.ts';
+import { traceBranches, type Branch } from './traceBranches.ts';
+import { pruneBranches, type PruneMesh } from './pruneBranches.ts';
+import { dualSubtreeAreas } from './dualSubtreeAreas.ts';
+import { findLimbTip, type FloodScratch, type LimbTip } from './findLimbTip.ts';
+import { findBends, type BendSettings } from './findBends.ts';
+import { blobSkeleton } from './blobSkeleton.ts';
+
+/** Options of skeleton building; every field is optional and falls back to `defaultSkeletonOptions`. */
+export interface SkeletonOptions {
+  /**
+   * Significance pruning, reach test: a terminal branch (end → nearest branch point B) is pruned when all its
+   * axis points and its limb tip lie within `minBranchRatio` × R of B, R being half the shape's local width at B.
+   * Larger prunes more. 0 turns the test off. Default 1.5: a twig must reach half a local radius beyond the
+   * body's disc at its branch point to count as a part.
+   */
+  readonly minBranchRatio?: number;
+  /**
+   * Significance pruning, area test: a terminal branch is pruned when the part of the shape beyond its branch
+   * point's triangle holds less than this fraction of the shape's area. 0 turns the test off. Default 0.01.
+   */
+  readonly minAreaRatio?: number;
+  /**
+   * Move each end joint from the axis end (the midpoint of the chord where Teddy's absorption stopped, up to one
+   * limb radius inside) out to the tip of its limb: the terminal region's contour vertex farthest along the
+   * limb's direction. Default false: on the annotated drawings the axis end, inside the hand or foot, lies nearer
+   * the hand and foot joints than the outline's tip does (for a foot the tip is the toe).
+   */
+  readonly extendEnds?: boolean;
+  /** Add bend joints (kind `bend`) where a bone's axis bends strongly: elbows and knees become posable. Default true. */
+  readonly bendJoints?: boolean;
+  /** Smallest turn of the smoothed axis, in degrees, for a bend joint. Default 40. */
+  readonly bendAngle?: number;
+  /** Smallest distance of a bend point from its bone's chord, in local widths. Default 0.5. */
+  readonly bendDeviation?: number;
+  /** Smallest distance along the axis from a bend joint to either joint of its bone, in local widths. Default 1. */
+  readonly bendSeparation?: number;
+  /** Most bend joints on one bone. Default 2. */
+  readonly maxBendsPerBone?: number;
+}
+
+/** The defaults of `SkeletonOptions`. */
+export const defaultSkeletonOptions: Required<SkeletonOptions> = {
+  minBranchRatio: 1.5,
+  minAreaRatio: 0.01,
+  extendEnds: false,
+  bendJoints: true,
+  bendAngle: 40,
+  bendDeviation: 0.5,
+  bendSeparation: 1,
+  maxBendsPerBone: 2,
+};
+
+/**
+ * Builds the skeleton from the chordal axis, as the paper says: the axis's end points (degree 1) and branch
+ * points (degree >= 3) are the joints, and each run of the axis between two of them becomes one straight bone.
+ *
+ * Beyond the paper: terminal branches that are not significant are pruned first, iteratively from the leaves
+ * (`pruneBranches`: the reach and area tests of `SkeletonOptions`), a branch point left with two branches then
+ * joins them into one; end joints may be moved out to their limb's tip (`extendEnds`); bones whose axis bends
+ * strongly are split by bend joints (`bendJoints`, `findBends`). The result is connected, and acyclic when the
+ * axis is (a polygon without holes); an axis ring with nothing attached gets bend joints to break it into bones.
+ * An axis of one vertex (a blob) gets one bone along the shape's principal axis (`blobSkeleton`); only the
+ * axis's largest connected component is used.
+ *
+ * Output (`Skeleton`): joints in image pixels; `jointTriangles` holds each branch and bend joint's axis triangle
+ * and each end joint's terminal-region triangle; `bonePaths` lists the axis vertices each bone follows.
+ *
+ * @param axis Teddy's chordal axis after semicircle pruning (image pixels).
+ * @param mesh The contour CDT the axis was built on (for limb tips and areas; may have no triangles).
+ * @param options Pruning, tip and bend settings.
+ * @throws HoneError `NO_SKELETON` when the axis is empty; `BAD_ARGUMENT` when its arrays disagree in length.
+ * @example const skeleton = buildSkeleton(extractChordalAxis(mesh), mesh)
+ */
+export function buildSkeleton(axis: ChordalAxis, mesh: ClassifiedMesh, options: SkeletonOptions = {}): Skeleton {
+  validate(axis);
+  const settings = withDefaults(options);
+  const traced = traceBranches(axis);
+  if (traced.branches.length === 0) return blobSkeleton(axis, mesh, traced.seed);
+  const meshInfo = meshInfoOf(mesh);
+  const degree = pruneBranches(axis, traced, settings, meshInfo);
+  const branches = traced.branches.filter((branch) => branch.alive && usable(branch));
+  if (branches.length === 0) return blobSkeleton(axis, mesh, traced.seed);
+  return assemble(axis, branches, degree, settings, meshInfo);
+}
+
+function validate(axis: ChordalAxis): void {
+  const count = axis.vertices.length >> 1;
+  if (count === 0) throw new HoneError('NO_SKELETON', 'the chordal axis is empty: the shape has no skeleton');
+  if (axis.vertices.length % 2 !== 0 || axis.edges.length % 2 !== 0 || axis.vertexTriangles.length !== count || axis.vertexWidths.length !== count) {
+    throw new HoneError('BAD_ARGUMENT', 'chordal axis arrays disagree in length');
+  }
+}
+
+function withDefaults(options: SkeletonOptions): Required<SkeletonOptions> {
+  const merged: Record<string, unknown> = { ...defaultSkeletonOptions };
+  for (const [key, value] of Object.entries(options)) if (value !== undefined) merged[key] = value;
+  return merged as unknown as Required<SkeletonOptions>;
+}
+
+function meshInfoOf(mesh: ClassifiedMesh): PruneMesh | null {
+  const triangleCount = mesh.triangles.length / 3;
+  if (triangleCount === 0) return null;
+  const scratch: FloodScratch = { stamp: new Int32Array(triangleCount), stack: new Int32Array(triangleCount), mark: 0 };
+  return { mesh, areas: dualSubtreeAreas(mesh), scratch };
+}
+
+/** A loop needs two interior path points to become three bones between distinct joints. */
+function usable(branch: Branch): boolean {
+  const { path } = branch;
+  return path[0] !== path[path.length - 1] || path.length >= 4;
+}
+
+/** Growing output of `assemble`. */
+interface Draft {
+  readonly joints: number[];
+  readonly kinds: number[];
+  readonly triangles: number[];
+  readonly bones: number[];
+  readonly paths: number[];
+  readonly starts: number[];
+  readonly nodeJoint: Map<number, number>;
+}
+
+/** Turns the surviving branches into joints and bones. */
+function assemble(
+  axis: ChordalAxis,
+  branches: readonly Branch[],
+  degree: Int32Array,
+  settings: Required<SkeletonOptions>,
+  meshInfo: PruneMesh | null,
+): Skeleton {
+  const draft: Draft = { joints: [], kinds: [], triangles: [], bones: [], paths: [], starts: [0], nodeJoint: new Map() };
+  const bendSettings: BendSettings = settings.bendJoints ? settings : { ...settings, maxBendsPerBone: 0 };
+  for (const branch of branches) {
+    const { path } = branch;
+    const splits = splitsOf(axis, path, bendSettings);
+    let from = nodeJointOf(draft, axis, path, 0, degree, settings, meshInfo);
+    let previous = 0;
+    for (const split of [...splits, path.length - 1]) {
+      const to =
+        split === path.length - 1
+          ? nodeJointOf(draft, axis, path, split, degree, settings, meshInfo)
+          : addJoint(draft, axis.vertices[2 * path[split]], axis.vertices[2 * path[split] + 1], JointKind.bend, axis.vertexTriangles[path[split]]);
+      draft.bones.push(from, to);
+      for (let i = previous; i <= split; i++) draft.paths.push(path[i]);
+      draft.starts.push(draft.paths.length);
+      from = to;
+      previous = split;
+    }
+  }
+  return {
+    joints: Float64Array.from(draft.joints),
+    jointKinds: Uint8Array.from(draft.kinds),
+    jointTriangles: Int32Array.from(draft.triangles),
+    bones: Uint32Array.from(draft.bones),
+    bonePaths: Uint32Array.from(draft.paths),
+    bonePathStarts: Uint32Array.from(draft.starts),
+  };
+}
+
+/** Bend splits of a branch; a loop always gets two, at thirds of its length when bends give fewer. */
+function splitsOf(axis: ChordalAxis, path: readonly number[], settings: BendSettings): number[] {
+  const loop = path[0] === path[path.length - 1];
+  const splits = findBends(axis, path, loop ? { ...settings, maxBendsPerBone: Math.max(2, settings.maxBendsPerBone) } : settings);
+  if (!loop || splits.length >= 2) return splits;
+  const last = path.length - 1;
+  return [Math.max(1, Math.round(last / 3)), Math.min(last - 1, Math.max(2, Math.round((2 * last) / 3)))];
+}
+
+/** The joint of the node at `path[index]` (created on first use); end joints move out to their limb's tip. */
+function nodeJointOf(
+  draft: Draft,
+  axis: ChordalAxis,
+  path: readonly number[],
+  index: number,
+  degree: Int32Array,
+  settings: Required<SkeletonOptions>,
+  meshInfo: PruneMesh | null,
+): number {
+  const vertex = path[index];
+  const known = draft.nodeJoint.get(vertex);
+  if (known !== undefined) return known;
+  const nodeDegree = degree[vertex];
+  let x = axis.vertices[2 * vertex];
+  let y = axis.vertices[2 * vertex + 1];
+  let triangle = axis.vertexTriangles[vertex];
+  let kind: JointKind = nodeDegree >= 3 ? JointKind.branch : nodeDegree === 1 ? JointKind.end : JointKind.bend;
+  if (kind === JointKind.end && meshInfo) {
+    const towardEnd = index === 0 ? path.slice().reverse() : path;
+    const tip: LimbTip | null = findLimbTip(axis, meshInfo.mesh, towardEnd, meshInfo.scratch);
+    if (tip && settings.extendEnds) {
+      x = tip.x;
+      y = tip.y;
+      triangle = tip.triangle;
+    } else if (tip) {
+      triangle = tip.sideTriangle;
+    }
+  }
+  const joint = addJoint(draft, x, y, kind, triangle);
+  draft.nodeJoint.set(vertex, joint);
+  return joint;
+}
+
+function addJoint(draft: Draft, x: number, y: number, kind: JointKind, triangle: number): number {
+  draft.joints.push(x, y);
+  draft.kinds.push(kind);
+  draft.triangles.push(triangle);
+  return draft.kinds.length - 1;
+}

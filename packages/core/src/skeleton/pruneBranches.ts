@@ -1,0 +1,162 @@
+import type { ChordalAxis, TriMesh } from '../types.ts';
+import type { AxisBranches, Branch } from './traceBranches.ts';
+import type { DualSubtreeAreas } from './dualSubtreeAreas.ts';
+import { areaBeyond } from './areaBeyond.ts';
+import { chordOfVertex } from './chordOfVertex.ts';
+import { findLimbTip, type FloodScratch } from './findLimbTip.ts';
+
+/** The two thresholds of significance pruning (see `SkeletonOptions`). */
+export interface PruneSettings {
+  /** A terminal branch whose points and tip all lie within this many local radii of its branch point is pruned. */
+  readonly minBranchRatio: number;
+  /** A terminal branch whose side of the shape holds less than this fraction of the shape's area is pruned. */
+  readonly minAreaRatio: number;
+}
+
+/** What the mesh tells pruning: subtree areas and flood scratch. Absent for an axis without a usable mesh. */
+export interface PruneMesh {
+  readonly mesh: TriMesh;
+  readonly areas: DualSubtreeAreas;
+  readonly scratch: FloodScratch;
+}
+
+/**
+ * Prunes insignificant terminal branches, least significant first, merging the two branches left at a branch
+ * point that drops to degree 2; returns the node degree of every axis vertex afterwards (0 for path points).
+ *
+ * A terminal branch runs from a branch point B (degree >= 3) to an end E (degree 1). With R = half the local
+ * width at B (`vertexWidths`) and T the limb's tip (`findLimbTip`: the axis stops short of the outline), it
+ * is insignificant when either
+ * - its reach, the largest distance from B to any of its axis points or to T, is below `minBranchRatio · R`:
+ *   the whole branch stays within the shape's local disc at B dilated a little, so it is a bump of the outline,
+ *   not a part; or
+ * - the area beyond B's edge on the branch's side (its triangles, terminal region included) is below
+ *   `minAreaRatio` of the shape's area: removing it changes the shape little.
+ * Significance is the smaller of reach / (minBranchRatio · R) and areaFraction / minAreaRatio; below 1 prunes.
+ * Pruning never takes a branch point below degree 2, so a limb is never removed whole because of its own twigs:
+ * of two twigs forking at a limb's tip the weaker goes, and the other then continues the limb.
+ *
+ * @param axis The chordal axis.
+ * @param traced The branches (mutated: pruned and merged ones get `alive = false`, merged ones are appended).
+ * @param settings The thresholds.
+ * @param meshInfo The mesh, its subtree areas and scratch; null disables tips and the area test.
+ * @example const degree = pruneBranches(axis, traced, { minBranchRatio: 1.5, minAreaRatio: 0.01 }, meshInfo)
+ */
+export function pruneBranches(
+  axis: ChordalAxis,
+  traced: AxisBranches,
+  settings: PruneSettings,
+  meshInfo: PruneMesh | null,
+): Int32Array {
+  const { branches } = traced;
+  const degree = new Int32Array(traced.degree.length);
+  const incident = new Map<number, number[]>();
+  const attach = (node: number, id: number) => {
+    const list = incident.get(node);
+    if (list) list.push(id);
+    else incident.set(node, [id]);
+  };
+  branches.forEach((branch, id) => {
+    const first = branch.path[0];
+    const last = branch.path[branch.path.length - 1];
+    degree[first]++;
+    degree[last]++;
+    attach(first, id);
+    attach(last, id);
+  });
+  const candidates: { id: number; base: number; score: number }[] = [];
+  const consider = (id: number) => {
+    const oriented = terminalPath(branches[id], degree);
+    if (!oriented) return;
+    const score = significance(axis, oriented, settings, meshInfo);
+    if (score < 1) candidates.push({ id, base: oriented[0], score });
+  };
+  for (let id = 0; id < branches.length; id++) consider(id);
+  for (;;) {
+    let pick = -1;
+    for (let i = 0; i < candidates.length; i++) {
+      const c = candidates[i];
+      if (!branches[c.id].alive || degree[c.base] < 3) continue;
+      if (pick < 0 || c.score < candidates[pick].score) pick = i;
+    }
+    if (pick < 0) break;
+    const { id, base } = candidates[pick];
+    const branch = branches[id];
+    branch.alive = false;
+    degree[branch.path[0]]--;
+    degree[branch.path[branch.path.length - 1]]--;
+    if (degree[base] !== 2) continue;
+    const merged = mergeAt(base, incident.get(base) ?? [], branches);
+    if (merged === null) continue;
+    degree[base] = 0;
+    const newId = branches.push(merged) - 1;
+    attach(merged.path[0], newId);
+    attach(merged.path[merged.path.length - 1], newId);
+    consider(newId);
+  }
+  return degree;
+}
+
+/** The branch's path from its branch point to its end when it is terminal (end degree 1, other >= 3), else null. */
+function terminalPath(branch: Branch, degree: Int32Array): number[] | null {
+  const { path } = branch;
+  const first = path[0];
+  const last = path[path.length - 1];
+  if (!branch.alive || first === last) return null;
+  if (degree[last] === 1 && degree[first] >= 3) return path;
+  if (degree[first] === 1 && degree[last] >= 3) return path.slice().reverse();
+  return null;
+}
+
+/** Significance of a terminal branch given base → end; below 1 means insignificant (see `pruneBranches`). */
+function significance(axis: ChordalAxis, path: readonly number[], settings: PruneSettings, meshInfo: PruneMesh | null): number {
+  const p = axis.vertices;
+  const base = path[0];
+  const bx = p[2 * base];
+  const by = p[2 * base + 1];
+  let reach = 0;
+  for (const v of path) reach = Math.max(reach, len(p[2 * v] - bx, p[2 * v + 1] - by));
+  let areaScore = Infinity;
+  if (meshInfo) {
+    const tip = findLimbTip(axis, meshInfo.mesh, path, meshInfo.scratch);
+    if (tip) reach = Math.max(reach, len(tip.x - bx, tip.y - by));
+    const area = sideArea(axis, meshInfo, base, path[1]);
+    if (Number.isFinite(area) && meshInfo.areas.total > 0) areaScore = area / meshInfo.areas.total / settings.minAreaRatio;
+  }
+  const radius = axis.vertexWidths[base] / 2;
+  const reachScore = radius > 0 ? reach / (settings.minBranchRatio * radius) : Infinity;
+  return Math.min(reachScore, areaScore);
+}
+
+/** Area beyond the edge of the base's triangle that the branch leaves through (its first axis point's chord); NaN if unknown. */
+function sideArea(axis: ChordalAxis, meshInfo: PruneMesh, base: number, next: number): number {
+  const baseTriangle = axis.vertexTriangles[base];
+  const chord = chordOfVertex(axis, meshInfo.mesh, next);
+  if (baseTriangle < 0 || chord === null) return Number.NaN;
+  const across = meshInfo.mesh.neighbors[3 * chord.triangle + chord.edge];
+  if (chord.triangle === baseTriangle) return areaBeyond(meshInfo.areas, baseTriangle, across);
+  if (across === baseTriangle) return areaBeyond(meshInfo.areas, baseTriangle, chord.triangle);
+  return Number.NaN;
+}
+
+/**
+ * Joins the two live branches left at `node` into one through it, marking them dead; null when the two are one
+ * loop (a node whose only branch leaves and returns: it stays a node).
+ */
+function mergeAt(node: number, ids: readonly number[], branches: Branch[]): Branch | null {
+  const live = ids.filter((id) => branches[id].alive);
+  if (live.length !== 2 || live[0] === live[1]) return null;
+  const first = branches[live[0]];
+  const second = branches[live[1]];
+  // Orient first to end at the node and second to start there.
+  const into = first.path[first.path.length - 1] === node ? first.path : first.path.slice().reverse();
+  const out = second.path[0] === node ? second.path : second.path.slice().reverse();
+  first.alive = false;
+  second.alive = false;
+  return { path: into.concat(out.slice(1)), alive: true };
+}
+
+/** Length of (x, y); cheaper than Math.hypot in hot loops. */
+function len(x: number, y: number): number {
+  return Math.sqrt(x * x + y * y);
+}
