@@ -1,0 +1,275 @@
+import { Editor } from '../editor/Editor.ts';
+import { toEditorError } from '../editor/PipelineService.ts';
+import type { PictureInfo, RigData } from '../model/types.ts';
+import { bindPoints, placePoints } from '../model/barycentric.ts';
+import { GlRenderer, type TextureSource } from '../render/GlRenderer.ts';
+import { defaultLayers, drawOverlay, type Layers } from '../render/drawOverlay.ts';
+import { makePlate, makeStrokeTexture } from '../render/textures.ts';
+import { fitView, toImage, type View } from '../render/view.ts';
+import { WorkerPipeline } from '../worker/WorkerPipeline.ts';
+import { decodePicture } from './decodePicture.ts';
+import { describeError } from './messages.ts';
+import { actionOf, type Action } from './shortcuts.ts';
+import { $, summaryOf, updateChrome } from './chrome.ts';
+
+const paper: [number, number, number] = [247, 245, 240];
+const detailDebounceMs = 180;
+
+/** Script time spent per frame (input handling + drawing), for the bench and the tests. */
+export interface FrameStats {
+  frames: number[];
+}
+
+/** The page: wires DOM events to the headless editor and draws it. */
+export class App {
+  readonly pipeline = new WorkerPipeline();
+  readonly editor = new Editor(this.pipeline);
+  readonly renderer: GlRenderer;
+  readonly overlay: CanvasRenderingContext2D;
+  layers: Layers = { ...defaultLayers };
+  view: View = fitView(800, 600, 1024, 768);
+  dpr = 1;
+  stats: FrameStats = { frames: [] };
+  private readonly bitmaps = new Map<number, ImageBitmap>();
+  private shownRig: RigData | null = null;
+  private axisBinding: Float64Array | null = null;
+  private plates = new WeakMap<RigData, TextureSource | null>();
+  private frameRequested = false;
+  private pendingScript = 0;
+  private detailTimer: ReturnType<typeof setTimeout> | undefined;
+  errorWhat = '';
+
+  constructor() {
+    this.renderer = new GlRenderer($<HTMLCanvasElement>('gl'));
+    this.overlay = $<HTMLCanvasElement>('overlay').getContext('2d')!;
+    this.editor.subscribe(() => this.requestFrame());
+    this.bindPointer();
+    this.bindChrome();
+    this.bindFiles();
+    new ResizeObserver(() => this.resize()).observe($('stage'));
+    this.resize();
+  }
+
+  // ---- opening pictures -------------------------------------------------------------------
+
+  /** Opens a picture file (also the bundled sample); failures are shown and leave the document as it was. */
+  async openBlob(blob: Blob, name: string, kind: PictureInfo['kind'] = 'file'): Promise<boolean> {
+    this.errorWhat = `“${name}”`;
+    let bitmap: ImageBitmap;
+    this.editor.busy++;
+    this.requestFrame();
+    try {
+      bitmap = await decodePicture(blob, name, this.renderer.maxTextureSize);
+      const id = this.editor.newPictureId();
+      this.bitmaps.set(id, bitmap);
+      await this.pipeline.register(id, bitmap);
+      this.editor.busy--;
+      return await this.editor.openPicture({ id, name, width: bitmap.width, height: bitmap.height, kind });
+    } catch (e) {
+      this.editor.busy--;
+      this.editor.fail(toEditorError(e));
+      return false;
+    }
+  }
+
+  // ---- drawing ----------------------------------------------------------------------------
+
+  requestFrame(): void {
+    if (this.frameRequested) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => {
+      this.frameRequested = false;
+      const t0 = performance.now();
+      this.draw();
+      this.stats.frames.push(performance.now() - t0 + this.pendingScript);
+      if (this.stats.frames.length > 2000) this.stats.frames.splice(0, 1000);
+      this.pendingScript = 0;
+    });
+  }
+
+  private draw(): void {
+    const s = this.editor.current;
+    const rig = s.rig;
+    if (rig !== this.shownRig) this.showRig(rig, s.picture);
+    const frame = s.picture ?? (rig ? rig : null);
+    const points = this.editor.shown();
+    this.renderer.draw(this.view, this.dpr, frame, points?.vertices ?? null, paper);
+    const axisPoints = rig && points && this.layers.axis && this.axisBinding
+      ? placePoints(rig.mesh, this.axisBinding, rig.axis.vertices, points.vertices)
+      : null;
+    drawOverlay(this.overlay, this.view, this.dpr, {
+      rig, points, axisPoints, layers: this.layers,
+      hover: this.editor.hover, angle: this.editor.preview?.angle ?? null, stroke: this.editor.stroke,
+    });
+    updateChrome(this);
+  }
+
+  /** A new rig (or picture) is shown: mesh, texture and plate change. */
+  private showRig(rig: RigData | null, picture: PictureInfo | null): void {
+    this.shownRig = rig;
+    this.fit();
+    if (!rig || !picture) {
+      this.renderer.clearMesh();
+      this.renderer.setTextures(null, null);
+      this.axisBinding = null;
+      return;
+    }
+    this.renderer.setMesh(rig.mesh.vertices, rig.mesh.triangles, rig.width, rig.height);
+    this.axisBinding = bindPoints(rig.mesh, rig.axis.vertices, rig.axis.vertexTriangles);
+    if (picture.kind === 'stroke') {
+      let tex = this.plates.get(rig);
+      if (!tex) this.plates.set(rig, (tex = makeStrokeTexture(rig)));
+      this.renderer.setTextures(tex, null);
+    } else {
+      const bitmap = this.bitmaps.get(picture.id) ?? null;
+      if (!this.plates.has(rig)) this.plates.set(rig, bitmap ? makePlate(bitmap, rig, this.pipeline.fillOf(rig)) : null);
+      this.renderer.setTextures(bitmap, this.plates.get(rig) ?? null);
+    }
+  }
+
+  private resize(): void {
+    const stage = $('stage');
+    this.dpr = window.devicePixelRatio || 1;
+    for (const c of [this.renderer.canvas, this.overlay.canvas]) {
+      c.width = Math.max(1, Math.round(stage.clientWidth * this.dpr));
+      c.height = Math.max(1, Math.round(stage.clientHeight * this.dpr));
+    }
+    this.fit();
+    this.requestFrame();
+  }
+
+  private fit(): void {
+    const frame = this.editor.current.picture ?? { width: 1024, height: 768 };
+    const stage = $('stage');
+    this.view = fitView(stage.clientWidth, stage.clientHeight, frame.width, frame.height);
+  }
+
+  // ---- input ------------------------------------------------------------------------------
+
+  private bindPointer(): void {
+    const el = this.overlay.canvas;
+    const at = (e: PointerEvent) => {
+      const r = el.getBoundingClientRect();
+      return toImage(this.view, e.clientX - r.left, e.clientY - r.top);
+    };
+    const timed = (fn: () => void) => {
+      const t0 = performance.now();
+      fn();
+      this.pendingScript += performance.now() - t0;
+    };
+    el.addEventListener('pointerdown', (e) => {
+      if (e.button !== 0) return;
+      el.setPointerCapture(e.pointerId);
+      timed(() => this.editor.pointerDown(at(e)));
+    });
+    el.addEventListener('pointermove', (e) => timed(() => this.editor.pointerMove(at(e))));
+    el.addEventListener('pointerup', (e) => timed(() => this.editor.pointerUp(at(e))));
+    el.addEventListener('pointercancel', () => this.editor.cancel());
+    el.addEventListener('pointerleave', () => this.editor.pointerLeave());
+    window.addEventListener('keydown', (e) => {
+      if (e.target instanceof HTMLInputElement && e.target.type === 'text') return;
+      const action = actionOf(e);
+      if (!action) return;
+      e.preventDefault();
+      this.run(action);
+    });
+  }
+
+  /** Runs a toolbar or keyboard action. */
+  run(action: Action): void {
+    const ed = this.editor;
+    switch (action) {
+      case 'undo': ed.undo(); break;
+      case 'redo': ed.redo(); break;
+      case 'reset': ed.resetPose(); break;
+      case 'open': $<HTMLInputElement>('file').click(); break;
+      case 'tool-pose': ed.setTool('pose'); break;
+      case 'tool-pen': ed.setTool('pen'); break;
+      case 'cancel': ed.cancel(); ed.lastError = null; this.requestFrame(); break;
+      case 'detail-down': this.setDetail(ed.current.detail - 0.1); break;
+      case 'detail-up': this.setDetail(ed.current.detail + 0.1); break;
+      default: {
+        const layer = action.slice('layer-'.length) as keyof Layers;
+        this.layers[layer] = !this.layers[layer];
+        this.requestFrame();
+      }
+    }
+  }
+
+  /** Sets the detail slider and re-runs the pipeline once the slider rests (stale results are dropped). */
+  setDetail(value: number, debounceMs = 0): void {
+    const v = Math.round(Math.min(1, Math.max(0, value)) * 100) / 100;
+    $<HTMLInputElement>('detail').value = String(v);
+    $('detail-value').textContent = `${Math.round(v * 100)}%`;
+    clearTimeout(this.detailTimer);
+    this.detailTimer = setTimeout(() => {
+      this.detailTimer = undefined;
+      this.errorWhat = 'this picture';
+      void this.editor.setDetail(v);
+    }, debounceMs);
+  }
+
+  get detailPending(): boolean {
+    return this.detailTimer !== undefined;
+  }
+
+  private bindChrome(): void {
+    const click = (id: string, action: Action) => $(id).addEventListener('click', () => this.run(action));
+    click('open', 'open');
+    click('tool-pose', 'tool-pose');
+    click('tool-pen', 'tool-pen');
+    click('undo', 'undo');
+    click('redo', 'redo');
+    click('reset', 'reset');
+    for (const layer of Object.keys(this.layers) as (keyof Layers)[]) {
+      const box = $<HTMLInputElement>(`layer-${layer}`);
+      box.addEventListener('change', () => {
+        this.layers[layer] = box.checked;
+        this.requestFrame();
+      });
+    }
+    const slider = $<HTMLInputElement>('detail');
+    slider.addEventListener('input', () => this.setDetail(Number(slider.value), detailDebounceMs));
+    $('error-close').addEventListener('click', () => this.run('cancel'));
+  }
+
+  private bindFiles(): void {
+    const input = $<HTMLInputElement>('file');
+    input.addEventListener('change', () => {
+      const file = input.files?.[0];
+      input.value = '';
+      if (file) void this.openBlob(file, file.name);
+    });
+    const drop = $('drop');
+    window.addEventListener('dragover', (e) => {
+      e.preventDefault();
+      drop.hidden = false;
+    });
+    window.addEventListener('dragleave', (e) => {
+      if (!e.relatedTarget) drop.hidden = true;
+    });
+    window.addEventListener('drop', (e) => {
+      e.preventDefault();
+      drop.hidden = true;
+      const file = e.dataTransfer?.files[0];
+      if (file) void this.openBlob(file, file.name);
+    });
+    window.addEventListener('paste', (e) => {
+      const file = [...(e.clipboardData?.files ?? [])][0];
+      if (!file) return;
+      e.preventDefault();
+      void this.openBlob(file, file.name || 'pasted picture');
+    });
+  }
+
+  /** The status line's rig summary. */
+  summary(): string {
+    return summaryOf(this.editor.current.rig, this.editor.current.picture);
+  }
+
+  /** The error sentence shown in the page, or ''. */
+  errorText(): string {
+    const e = this.editor.lastError;
+    return e ? describeError(e, this.errorWhat || 'the picture') : '';
+  }
+}

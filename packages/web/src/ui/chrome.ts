@@ -1,0 +1,78 @@
+import { JointKind } from '../../../core/src/types.ts';
+import type { PictureInfo, RigData } from '../model/types.ts';
+import type { App } from './App.ts';
+
+/** The element with this id (the page's markup is fixed in index.html). */
+export function $<T extends HTMLElement = HTMLElement>(id: string): T {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`#${id} is missing from the page`);
+  return el as T;
+}
+
+/** Counts of what the pipeline found. */
+export function rigCounts(rig: RigData) {
+  const kinds = rig.skeleton.jointKinds;
+  const count = (k: number) => kinds.reduce((n, x) => n + (x === k ? 1 : 0), 0);
+  return {
+    width: rig.width,
+    height: rig.height,
+    source: rig.source,
+    contourPoints: rig.polygon.points.length / 2,
+    vertices: rig.mesh.vertices.length / 2,
+    triangles: rig.mesh.triangles.length / 3,
+    joints: kinds.length,
+    bones: rig.skeleton.bones.length / 2,
+    ends: count(JointKind.end),
+    branches: count(JointKind.branch),
+    bends: count(JointKind.bend),
+    analysisScale: rig.analysisScale,
+  };
+}
+
+export function summaryOf(rig: RigData | null, picture: PictureInfo | null): string {
+  if (!rig || !picture) return 'No picture';
+  const c = rigCounts(rig);
+  const analysed = c.analysisScale < 1 ? `, analysed at ${Math.round(c.width * c.analysisScale)}×${Math.round(c.height * c.analysisScale)}` : '';
+  return `${picture.name} · ${c.width}×${c.height}${analysed} · ${c.joints} joints, ${c.bones} bones · ${c.triangles} triangles`;
+}
+
+const hints: Record<string, string> = {
+  'pose.idle': 'Pose: hover a part to see what moves, then drag to turn it.',
+  'pose.hovering': 'Drag to turn the highlighted part about its pivot (the red cross).',
+  'pose.rotating': 'Turning… release to keep the pose, Esc to cancel.',
+  'pen.idle': 'Pen: draw a closed outline; its skeleton appears when you let go.',
+  'pen.drawing': 'Drawing… let go to close the outline.',
+};
+
+/** Brings toolbar, panel and status line in line with the editor. */
+export function updateChrome(app: App): void {
+  const ed = app.editor;
+  const state = ed.state.name;
+  $('tool-pose').setAttribute('aria-pressed', String(ed.tool === 'pose'));
+  $('tool-pen').setAttribute('aria-pressed', String(ed.tool === 'pen'));
+  $<HTMLButtonElement>('undo').disabled = ed.doc.done.length === 0;
+  $<HTMLButtonElement>('redo').disabled = ed.doc.undone.length === 0;
+  $<HTMLButtonElement>('reset').disabled = ed.current.pose.length === 0;
+  $('busy').hidden = ed.busy === 0;
+  const overlay = app.overlay.canvas;
+  overlay.className = ed.tool === 'pen' ? 'pen' : state === 'pose.rotating' ? 'rotating' : state === 'pose.hovering' ? 'hovering' : '';
+  for (const [layer, on] of Object.entries(app.layers)) $<HTMLInputElement>(`layer-${layer}`).checked = on;
+  if (!app.detailPending && ed.busy === 0) {
+    $<HTMLInputElement>('detail').value = String(ed.current.detail);
+    $('detail-value').textContent = `${Math.round(ed.current.detail * 100)}%`;
+  }
+  const error = app.errorText();
+  $('error').hidden = !error;
+  $('error-text').textContent = error;
+  $('status-hint').textContent = hints[state] ?? '';
+  $('status-info').textContent = app.summary();
+  const rig = ed.current.rig;
+  const dl = $('summary');
+  const rows = rig
+    ? Object.entries(rigCounts(rig)).filter(([k]) => ['source', 'joints', 'ends', 'branches', 'bends', 'bones', 'triangles', 'contourPoints'].includes(k))
+    : [];
+  const html = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('') + `<dt>pose</dt><dd>${ed.current.pose.length} rotation(s)</dd>`;
+  if (lastSummary !== html) dl.innerHTML = lastSummary = html;
+}
+
+let lastSummary = '';

@@ -1,0 +1,27 @@
+/** What a key press asks for; the key bindings shown in the page are these. */
+export type Action =
+  | 'undo' | 'redo' | 'reset' | 'open' | 'tool-pose' | 'tool-pen' | 'cancel'
+  | 'layer-contour' | 'layer-triangles' | 'layer-axis' | 'layer-skeleton' | 'detail-down' | 'detail-up';
+
+/** Maps a key event to an action (null: not ours). */
+export function actionOf(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'shiftKey' | 'altKey'>): Action | null {
+  const mod = e.ctrlKey || e.metaKey;
+  const key = e.key.toLowerCase();
+  if (mod && key === 'z') return e.shiftKey ? 'redo' : 'undo';
+  if (mod && key === 'y') return 'redo';
+  if (mod || e.altKey) return null;
+  switch (key) {
+    case 'escape': return 'cancel';
+    case 'o': return 'open';
+    case 'v': return 'tool-pose';
+    case 'p': return 'tool-pen';
+    case 'r': return 'reset';
+    case '1': return 'layer-contour';
+    case '2': return 'layer-triangles';
+    case '3': return 'layer-axis';
+    case '4': return 'layer-skeleton';
+    case '[': return 'detail-down';
+    case ']': return 'detail-up';
+    default: return null;
+  }
+}
