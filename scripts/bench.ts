@@ -19,12 +19,13 @@ const mask = await sharp(resolve(data, 'animated-drawings/characters/char1/mask.
   .greyscale()
   .resize({ height: 960, kernel: 'nearest' })
   .threshold(128)
+  .raw()
   .toBuffer({ resolveWithObject: true });
 const silhouette = new Uint8Array(size * size);
 const left = (size - mask.info.width) >> 1;
 const top = (size - mask.info.height) >> 1;
 for (let y = 0; y < mask.info.height; y++) {
-  for (let x = 0; x < mask.info.width; x++) silhouette[(y + top) * size + x + left] = mask.data[y * mask.info.width + x] > 127 ? 1 : 0;
+  for (let x = 0; x < mask.info.width; x++) silhouette[(y + top) * size + x + left] = mask.data[(y * mask.info.width + x) * mask.info.channels] > 127 ? 1 : 0;
 }
 const blackOnWhite = Buffer.alloc(size * size * 4);
 const alpha = Buffer.alloc(size * size * 4);
