@@ -67,7 +67,8 @@ describe('bad input is refused with a one-line message', () => {
   });
 
   it('a picture with nothing but foreground', async () => {
-    const path = await writePng(folder, 'full.png', paintShapes({ width: 64, height: 64, capsules: [[32, 32, 32, 32, 200]] }));
+    // Half-transparent everywhere: every pixel is part of the picture's subject.
+    const path = await writePng(folder, 'full.png', paintShapes({ width: 64, height: 64, capsules: [[32, 32, 32, 32, 200]], ink: [90, 40, 160, 200] }));
     await expectRefused(['rig', path], path, 'ALL_FOREGROUND');
   });
 

@@ -1,0 +1,168 @@
+import type { Mask, MaskMethod, Picture } from '../types.ts';
+import { HoneError } from '../errors.ts';
+import { alphaRuns } from './alphaRuns.ts';
+import { colourRuns } from './colourRuns.ts';
+import { estimateBorderColour } from './estimateBorderColour.ts';
+import { fillHoles } from './fillHoles.ts';
+import { hasTransparency } from './hasTransparency.ts';
+import { inkForeground } from './inkForeground.ts';
+import { keepLargestPiece, type KeptPiece } from './keepLargestPiece.ts';
+import { labelComponents } from './labelComponents.ts';
+import { maskOfLargestPiece } from './maskOfLargestPiece.ts';
+
+/** Options of `computeMask`; every field has a default. */
+export interface MaskOptions {
+  /**
+   * How to tell the character from its background. `'auto'` (default) picks:
+   * - `'alpha'` when some pixel is transparent (alpha ≤ 127); the inside of line art drawn on a
+   *   transparent background (an outline, see below) is filled;
+   * - else `'ink'` when the border looks like photographed paper (its colours vary: median
+   *   |ΔR| + |ΔG| + |ΔB| from the border's median colour above `paperSpread`);
+   * - else `'background'` on the flat border colour, switching to `'ink'` when what differs from it
+   *   is an outline drawing: thin lines (mean horizontal run under max(8, larger side / 40) px)
+   *   whose enclosed holes are larger than the lines themselves.
+   */
+  readonly method?: 'auto' | MaskMethod;
+  /** `'ink'`: ink pieces smaller than this fraction of the largest ink piece are dropped before gaps are closed. Default 0.005. (Every method keeps only the largest piece in the end.) */
+  readonly speckFraction?: number;
+  /** Smallest foreground accepted, in pixels; a smaller largest piece raises `NO_FOREGROUND`. Default 16. */
+  readonly minArea?: number;
+  /** `'background'`: colour distance |ΔR| + |ΔG| + |ΔB| (0 … 765) above which a pixel is foreground. Default 48 (raised to 4 × the border's spread on noisy borders). */
+  readonly tolerance?: number;
+  /** `'auto'`: border spread (see `method`) above which the border is paper and the method `'ink'`. Default 6. */
+  readonly paperSpread?: number;
+  /** `'ink'`: ink threshold, in noise deviations of the paper below its local brightness. Default 4.5. */
+  readonly inkContrast?: number;
+  /** `'ink'`: half the side of the square window over which the paper's brightness is averaged, as a fraction of the picture's larger side. Default 1/16. */
+  readonly inkWindow?: number;
+  /** `'ink'`: radius in pixels of the closing that bridges gaps in the outline (gaps up to about twice that close). Default max(3, drawing size / 150), the drawing size being the larger side of the ink's bounding box. */
+  readonly closeRadius?: number;
+  /** `'ink'`: pixels added around the filled drawing so that it holds the whole stroke, as hand-made masks do. Default drawing size / 275 (about 2 px for a 600 px drawing). */
+  readonly grow?: number;
+}
+
+/** The mask found and the method that found it. */
+export interface MaskResult {
+  readonly mask: Mask;
+  readonly method: MaskMethod;
+}
+
+/**
+ * Finds the character in a picture: a 0/1 mask holding exactly one 8-connected piece (the largest;
+ * smaller pieces and specks are dropped). The `'alpha'` and `'background'` methods keep real holes;
+ * `'ink'` fills the inside of the drawn outline.
+ * @throws HoneError `NO_FOREGROUND` when nothing (or less than `minArea` pixels) stands out from the
+ *   background or the picture is one flat colour; `ALL_FOREGROUND` when every pixel is foreground;
+ *   `BAD_ARGUMENT` when the picture's data does not hold `width × height × 4` bytes or an option is
+ *   not a finite number ≥ 0 (or not a known method).
+ * @example const { mask, method } = computeMask(picture); // method: 'alpha' for a PNG sprite
+ */
+export function computeMask(picture: Picture, options: MaskOptions = {}): MaskResult {
+  const { width, height, data } = picture;
+  if (!(width > 0 && height > 0) || data.length !== width * height * 4) {
+    throw new HoneError('BAD_ARGUMENT', `picture data holds ${data.length} bytes, expected ${width} × ${height} × 4`);
+  }
+  checkOptions(options);
+  const method = options.method ?? 'auto';
+  const border = estimateBorderColour(picture);
+  // A sprite's border is transparent: the quick check settles most alpha pictures at once.
+  if (method === 'alpha' || (method === 'auto' && border.transparent > 0)) return fromAlpha(picture, options);
+  const paper = method === 'auto' && border.spread > (options.paperSpread ?? 6);
+  if (method === 'ink' || paper) {
+    if (paper && hasTransparency(picture)) return fromAlpha(picture, options);
+    return finish(picture, ink(picture, options), 'ink', options);
+  }
+  const tolerance = Math.max(options.tolerance ?? 48, 4 * border.spread);
+  const found = colourRuns(picture, border.r, border.g, border.b, tolerance);
+  if (method === 'auto' && found.transparent > 0) return fromAlpha(picture, options);
+  const kept = maskOfLargestPiece(found, width, height);
+  const fg = kept.mask;
+  if (kept.area === 0) {
+    // Half-transparent everywhere: the alpha says what the subject is (here: all of it).
+    if (method === 'auto' && hasAnyAlpha(picture)) return fromAlpha(picture, options);
+    // One flat colour: a blank page, not a character filling the frame.
+    throw new HoneError('NO_FOREGROUND', 'the picture is one flat colour: no character stands out from the background');
+  }
+  if (method === 'auto' && isOutline(fg, width, height, kept)) {
+    return finish(picture, ink(picture, options), 'ink', options);
+  }
+  return check(picture, fg, kept.area, 'background', options);
+}
+
+const numericOptions = ['speckFraction', 'minArea', 'tolerance', 'paperSpread', 'inkContrast', 'inkWindow', 'closeRadius', 'grow'] as const;
+
+function checkOptions(options: MaskOptions): void {
+  const method = options.method;
+  if (method !== undefined && method !== 'auto' && method !== 'alpha' && method !== 'background' && method !== 'ink') {
+    throw new HoneError('BAD_ARGUMENT', `unknown mask method "${String(method)}" (expected auto, alpha, background or ink)`);
+  }
+  for (const name of numericOptions) {
+    const v = options[name];
+    if (v !== undefined && !(typeof v === 'number' && Number.isFinite(v) && v >= 0)) {
+      throw new HoneError('BAD_ARGUMENT', `mask option ${name} must be a finite number >= 0, got ${String(v)}`);
+    }
+  }
+}
+
+function fromAlpha(picture: Picture, options: MaskOptions): MaskResult {
+  const { width, height } = picture;
+  const kept = maskOfLargestPiece(alphaRuns(picture), width, height);
+  const fg = kept.mask;
+  // Line art on a transparent background: the lines are opaque, the inside is not. Fill it, as
+  // the ink method would; a sprite's own holes are far smaller than the sprite and stay.
+  if (options.method !== 'alpha' && kept.area > 0 && isOutline(fg, width, height, kept)) {
+    const filled = fillHoles(fg, width, height);
+    return finish(picture, filled, 'alpha', options);
+  }
+  return check(picture, fg, kept.area, 'alpha', options);
+}
+
+function ink(picture: Picture, options: MaskOptions): Uint8Array {
+  return inkForeground(picture, {
+    window: options.inkWindow ?? 1 / 16,
+    contrast: options.inkContrast ?? 4.5,
+    speckFraction: options.speckFraction ?? 0.005,
+    closeRadius: options.closeRadius,
+    grow: options.grow,
+  });
+}
+
+/**
+ * True when the piece is drawn lines around a shape: thin (its mean horizontal run is short for the
+ * picture's size) and enclosing more area in its holes than it covers itself. A thick ring stays a
+ * silhouette with a hole.
+ */
+function isOutline(fg: Uint8Array, width: number, height: number, kept: KeptPiece): boolean {
+  if (kept.area / kept.runs > Math.max(8, Math.max(width, height) / 40)) return false;
+  const background = labelComponents(fg, width, height, 0, 4);
+  let holes = 0;
+  for (let i = 0; i < background.count; i++) if (!background.touchesBorder[i]) holes += background.areas[i];
+  return holes > kept.area;
+}
+
+/** Keeps the largest piece of `fg` and checks it. */
+function finish(picture: Picture, fg: Uint8Array, method: MaskMethod, options: MaskOptions): MaskResult {
+  return check(picture, fg, keepLargestPiece(fg, picture.width, picture.height).area, method, options);
+}
+
+/** Checks that the kept piece of `area` pixels is neither nothing nor everything. */
+function check(picture: Picture, fg: Uint8Array, area: number, method: MaskMethod, options: MaskOptions): MaskResult {
+  const { width, height } = picture;
+  if (area === width * height) {
+    const why = method === 'alpha' ? 'no pixel is transparent' : 'nothing in it looks like background';
+    throw new HoneError('ALL_FOREGROUND', `the whole picture is foreground (${method} method): ${why}`);
+  }
+  const minArea = options.minArea ?? 16;
+  if (area < minArea) {
+    const why = method === 'alpha' ? 'every pixel is transparent' : method === 'ink' ? 'no ink darker than the paper' : 'nothing differs from the background colour';
+    throw new HoneError('NO_FOREGROUND', `no foreground found (${method} method): ${why}${area > 0 ? ` beyond a speck of ${area} px` : ''}`);
+  }
+  return { mask: { width, height, data: fg }, method };
+}
+
+/** True when some pixel is not fully opaque. */
+function hasAnyAlpha(picture: Picture): boolean {
+  const { data } = picture;
+  for (let j = 3; j < data.length; j += 4) if (data[j] < 255) return true;
+  return false;
+}

@@ -1,0 +1,32 @@
+import { labelRuns } from './labelRuns.ts';
+import type { RunList } from './pushRun.ts';
+import type { KeptPiece } from './keepLargestPiece.ts';
+
+/** The mask of the largest piece and its size. */
+export interface LargestPiece extends KeptPiece {
+  /** `width * height` bytes, row-major: 1 on the piece's pixels, else 0. */
+  readonly mask: Uint8Array;
+}
+
+/**
+ * Paints the largest 8-connected piece of a set of runs into a new 0/1 mask; the other pieces are
+ * left out. Writing only the kept runs spares a pass over the whole picture.
+ * @param list Runs sorted by row then column (see `RunList`); their piece slots are overwritten.
+ * @example maskOfLargestPiece(alphaRuns(sprite), sprite.width, sprite.height).mask
+ */
+export function maskOfLargestPiece(list: RunList, width: number, height: number): LargestPiece {
+  const pieces = labelRuns(list, width, height, 8);
+  const mask = new Uint8Array(width * height);
+  if (pieces.count === 0) return { mask, area: 0, runs: 0 };
+  let best = 0;
+  for (let i = 1; i < pieces.count; i++) if (pieces.areas[i] > pieces.areas[best]) best = i;
+  const { runs } = pieces;
+  let kept = 0;
+  for (let k = 0; k < pieces.runCount; k++) {
+    if (runs[4 * k + 3] !== best) continue;
+    const row = runs[4 * k] * width;
+    mask.fill(1, row + runs[4 * k + 1], row + runs[4 * k + 2]);
+    kept++;
+  }
+  return { mask, area: pieces.areas[best], runs: kept };
+}
