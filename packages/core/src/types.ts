@@ -142,3 +142,23 @@ export interface PickedPart {
   /** True when no bone was a candidate by the two dot products and the nearest bone was taken instead. */
   readonly fallback: boolean;
 }
+
+/**
+ * One 2D affine transform per bone, 6 numbers each, in the layout of canvas `setTransform(a, b, c, d, e, f)`:
+ * a point (x, y) in rest image pixels maps to (a·x + c·y + e, b·x + d·y + f). Bone k's transform is at `6k`.
+ */
+export type BoneTransforms = Float64Array;
+
+/**
+ * A symmetric sparse matrix in compressed sparse column form holding the LOWER triangle only
+ * (row index ≥ column index), row indices sorted within each column.
+ * - `size`: the matrix is `size × size`.
+ * - `columnStarts`: `size + 1` offsets; column j's entries are at `columnStarts[j] .. columnStarts[j + 1])`.
+ * - `rowIndices`, `values`: one per stored entry.
+ */
+export interface SparseSymmetricMatrix {
+  readonly size: number;
+  readonly columnStarts: Int32Array;
+  readonly rowIndices: Int32Array;
+  readonly values: Float64Array;
+}
