@@ -1,0 +1,122 @@
+import type { Mask, Picture } from '../types.ts';
+import { HoneError } from '../errors.ts';
+import { dilateMask } from './dilateMask.ts';
+import { pushPullFill } from './pushPullFill.ts';
+import { renderMesh } from './renderMesh.ts';
+import { skirtMesh } from './skirtMesh.ts';
+
+/** How far, in pixels, the character's cut-out reaches beyond its mask: takes anti-aliased edge pixels along. */
+const CUTOUT_RADIUS = 1;
+/** Width of the band drawn outside the mesh's boundary: the cut-out's reach plus the polygon's simplification slack (≤ 1 px). */
+const SKIRT_MARGIN = CUTOUT_RADIUS + 1;
+
+/**
+ * Draws the picture with its character posed by a deformed mesh: same size, everything else left in place.
+ *
+ * 1. The character's pixels (the mask dilated by 1 px, so its anti-aliased edge goes along) where the rest
+ *    mesh covers them are its texture; everywhere else the texture is transparent.
+ * 2. The background is the picture with those pixels filled from the pixels around the character (pyramid
+ *    push-pull): a transparent background stays transparent, paper stays paper where a limb moves away.
+ * 3. The mesh, with a 2 px skirt along its boundary (the contour CDT runs through the centres of the
+ *    boundary pixels and simplification cuts up to a pixel off, so alone it would cut edge pixels), is
+ *    texture-mapped: the triangles that did not move into one layer, those that did (any vertex off its
+ *    rest place) into another, each layer first-wins (mesh before skirt, so overlaps never blend twice);
+ *    the background, then the still layer, then the moved layer, are composited source-over, so a moved
+ *    limb goes over the body. A moved part's hinge (the pivot's triangle) stretches.
+ *
+ * With `deformed` equal to `rest` the result is the picture itself wherever the picture is opaque or the
+ * background transparent. Pixels of the mask the mesh does not reach (specks, corners cut off by the
+ * polygon) stay in place.
+ *
+ * @param picture The picture, straight RGBA.
+ * @param mask Its foreground mask (same size).
+ * @param rest Rest positions of the mesh `[x0, y0, ...]`, image pixels (origin top-left, y down).
+ * @param deformed Deformed positions, same layout.
+ * @param triangles 3 vertex ids per triangle.
+ * @returns A new picture of the same size.
+ * @throws HoneError `BAD_ARGUMENT` when sizes do not match.
+ * @example posePicture(picture, mask, mesh.vertices, rotatePart(mesh.vertices, mesh.triangles, part.triangles, px, py, 0.5), mesh.triangles)
+ */
+export function posePicture(picture: Picture, mask: Mask, rest: Float64Array, deformed: Float64Array, triangles: Uint32Array): Picture {
+  const { width, height } = picture;
+  if (mask.width !== width || mask.height !== height || mask.data.length !== width * height) {
+    throw new HoneError('BAD_ARGUMENT', `mask is ${mask.width}×${mask.height}, picture is ${width}×${height}`);
+  }
+  if (picture.data.length !== width * height * 4) throw new HoneError('BAD_ARGUMENT', 'picture data must hold width × height × 4 bytes');
+  if (rest.length !== deformed.length) throw new HoneError('BAD_ARGUMENT', 'rest and deformed vertex arrays differ in length');
+  const mesh = skirtMesh(rest, deformed, triangles, SKIRT_MARGIN);
+  const cutout = dilateMask(mask.data, width, height, CUTOUT_RADIUS);
+  const covered = coverage(mesh.rest, mesh.triangles, width, height);
+  const texture = new Uint8ClampedArray(picture.data);
+  const background = new Uint8ClampedArray(picture.data);
+  const hole = new Uint8Array(width * height);
+  const outside = new Uint8Array(width * height);
+  for (let i = 0; i < width * height; i++) {
+    hole[i] = cutout[i] & covered[i];
+    outside[i] = cutout[i] ^ 1;
+    if (!hole[i]) texture[4 * i + 3] = 0;
+  }
+  pushPullFill(background, width, height, outside, hole);
+  const textured = { width, height, data: texture };
+  const moved = movedTriangles(rest, deformed, triangles);
+  // Still parts, then moved parts, each in its own layer where the first triangle to reach a pixel wins
+  // (mesh before skirt): overlaps never blend twice, and a moved limb goes over the body.
+  for (const layerMoved of [0, 1]) {
+    const layer = { width, height, data: new Uint8ClampedArray(width * height * 4) };
+    const order = drawOrder(mesh.triangles, mesh.owners, moved, triangles.length / 3, layerMoved);
+    renderMesh(textured, mesh.rest, mesh.deformed, order, layer, new Uint8Array(width * height));
+    compositeOver(background, layer.data);
+  }
+  return { width, height, data: background };
+}
+
+/** 0/1 per pixel: 1 where a pixel centre is covered by the mesh at `positions`. */
+function coverage(positions: Float64Array, triangles: Uint32Array, width: number, height: number): Uint8Array {
+  // Reuses the renderer with a 1×1 opaque texture: every covered pixel comes out opaque.
+  const white = { width: 1, height: 1, data: new Uint8Array([255, 255, 255, 255]) };
+  const covered = new Uint8Array(width * height);
+  renderMesh(white, positions, positions, triangles, { width, height, data: new Uint8Array(width * height * 4) }, covered);
+  return covered;
+}
+
+/** 0/1 per mesh triangle: 1 when one of its vertices is not at rest. */
+function movedTriangles(rest: Float64Array, deformed: Float64Array, triangles: Uint32Array): Uint8Array {
+  const moved = new Uint8Array(triangles.length / 3);
+  for (let t = 0; t < moved.length; t++) {
+    for (let k = 0; k < 3; k++) {
+      const v = triangles[3 * t + k];
+      if (rest[2 * v] !== deformed[2 * v] || rest[2 * v + 1] !== deformed[2 * v + 1]) moved[t] = 1;
+    }
+  }
+  return moved;
+}
+
+/** The triangles of one layer (moved or still) in priority order: mesh triangles, then their skirts. */
+function drawOrder(triangles: Uint32Array, owners: Uint32Array, moved: Uint8Array, meshTriangles: number, wantMoved: number): Uint32Array {
+  const out: number[] = [];
+  for (const skirt of [false, true]) {
+    for (let t = 0; t < owners.length; t++) {
+      if (moved[owners[t]] !== wantMoved || (t >= meshTriangles) !== skirt) continue;
+      out.push(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
+    }
+  }
+  return Uint32Array.from(out);
+}
+
+/** Straight-alpha source-over of `layer` onto `target` (both RGBA, same size), in place. */
+function compositeOver(target: Uint8ClampedArray, layer: Uint8ClampedArray): void {
+  for (let o = 0; o < target.length; o += 4) {
+    const alpha = layer[o + 3];
+    if (alpha === 0) continue;
+    if (alpha === 255) {
+      target[o] = layer[o]; target[o + 1] = layer[o + 1]; target[o + 2] = layer[o + 2]; target[o + 3] = 255;
+      continue;
+    }
+    const below = (target[o + 3] * (255 - alpha)) / 255;
+    const inverse = 1 / (alpha + below);
+    target[o] = ((layer[o] * alpha + target[o] * below) * inverse + 0.5) | 0;
+    target[o + 1] = ((layer[o + 1] * alpha + target[o + 1] * below) * inverse + 0.5) | 0;
+    target[o + 2] = ((layer[o + 2] * alpha + target[o + 2] * below) * inverse + 0.5) | 0;
+    target[o + 3] = (alpha + below + 0.5) | 0;
+  }
+}
