@@ -1,6 +1,7 @@
 import { HoneError } from '../errors.ts';
 import { JointKind, type ClassifiedMesh, type Skeleton } from '../types.ts';
 import { triangleClassNames } from './rigJson.ts';
+import { locateTriangle } from '../pick/locateTriangle.ts';
 
 /** The parts of a `hone-rig` file that pick and pose work on, as typed arrays. */
 export interface LoadedRig {
@@ -128,23 +129,4 @@ function linkTriangles(triangles: Uint32Array, vertexCount: number): Int32Array 
     }
   }
   return neighbors;
-}
-
-/** The triangle containing (x, y), or the one whose centroid is nearest when none does; -1 for no triangles. */
-function locateTriangle(vertices: Float64Array, triangles: Uint32Array, x: number, y: number): number {
-  let best = -1;
-  let bestDistance = Infinity;
-  for (let t = 0; t < triangles.length / 3; t++) {
-    const [ax, ay, bx, by, cx, cy] = [0, 1, 2].flatMap((k) => [vertices[2 * triangles[3 * t + k]], vertices[2 * triangles[3 * t + k] + 1]]);
-    const d1 = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
-    const d2 = (cx - bx) * (y - by) - (cy - by) * (x - bx);
-    const d3 = (ax - cx) * (y - cy) - (ay - cy) * (x - cx);
-    if ((d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0)) return t;
-    const distance = ((ax + bx + cx) / 3 - x) ** 2 + ((ay + by + cy) / 3 - y) ** 2;
-    if (distance < bestDistance) {
-      bestDistance = distance;
-      best = t;
-    }
-  }
-  return best;
 }
