@@ -3,8 +3,17 @@ import { CliError } from './output.ts';
 
 /** Parses a command's flags with node's parseArgs, turning its errors into one-line CLI errors. */
 export function parseFlags<T extends NonNullable<ParseArgsConfig['options']>>(args: string[], options: T) {
+  // A negative number after a flag is its value (`--rotate -60`), not another flag.
+  const joined: string[] = [];
+  for (let i = 0; i < args.length; i++) {
+    const next = args[i + 1];
+    if (args[i].startsWith('--') && !args[i].includes('=') && next !== undefined && /^-\d|^-\.\d/.test(next)) {
+      joined.push(`${args[i]}=${next}`);
+      i++;
+    } else joined.push(args[i]);
+  }
   try {
-    return parseArgs({ args, options, allowPositionals: true, strict: true });
+    return parseArgs({ args: joined, options, allowPositionals: true, strict: true });
   } catch (error) {
     throw new CliError('', (error as Error).message.split('\n')[0]);
   }

@@ -6,8 +6,13 @@ Usage:
       Find the contour, CDT, chordal axis and skeleton; print (or write) hone-rig JSON.
   hone pick <rig.json> --at X,Y
       Which part a click at X,Y moves: {bone, pivot, tip, triangles, fallback}.
-  hone pose <picture> --at X,Y --rotate DEG -o out.png [--detail D] [--no-bends]
-      The picture with the part picked at X,Y turned DEG degrees (clockwise on screen) about its pivot.
+  hone pose <picture> --at X,Y --rotate DEG -o out.png [--smooth] [--mesh-out mesh.json] [--detail D] [--no-bends]
+      The picture with the part picked at X,Y turned DEG degrees (clockwise on screen) about its pivot:
+      rigid as in the paper, or --smooth (skinned refined mesh, children carried).
+  hone pose <picture> --ik X,Y:TX,TY -o out.png [--mesh-out mesh.json]
+      Inverse kinematics: the limb end nearest X,Y dragged to TX,TY.
+  hone pose <picture> --drag X,Y:TX,TY [--pin X,Y ...] -o out.png [--mesh-out mesh.json]
+      ARAP: the point at X,Y dragged to TX,TY, the pins held (default pin: the root joint).
   hone bench <pictures...> [--runs N]
       Median milliseconds per pipeline stage and the sizes built, as JSON.
 
@@ -16,13 +21,16 @@ Coordinates are picture pixels, origin top-left, y down. --detail in [0, 1] (def
 Errors print one line "hone <command>: <file>: <problem> [CODE]" and exit with status 1.
 `;
 
-/** Per-command help, shown by `hone <command> --help`. */
+/** Per-command help, shown by `hone <command> --help`: its usage lines and their indented descriptions. */
 export const commandHelp: Record<string, string> = Object.fromEntries(
-  ['rig', 'pick', 'pose', 'bench'].map((name) => [
-    name,
-    `${helpText
-      .split('\n')
-      .filter((line, i, lines) => line.startsWith(`  hone ${name}`) || (lines[i - 1]?.startsWith(`  hone ${name}`) ?? false))
-      .join('\n')}\n`,
-  ]),
+  ['rig', 'pick', 'pose', 'bench'].map((name) => {
+    const lines: string[] = [];
+    let inside = false;
+    for (const line of helpText.split('\n')) {
+      if (line.startsWith('  hone ')) inside = line.startsWith(`  hone ${name} `);
+      else if (!line.startsWith('      ')) inside = false;
+      if (inside) lines.push(line);
+    }
+    return [name, `${lines.join('\n')}\n`];
+  }),
 );

@@ -1,4 +1,14 @@
-import { pickPart, posePicture, rotatePart } from '@hone/core';
+import {
+  dragLimbEnd,
+  dragWithPins,
+  pickPart,
+  posePicture,
+  prepareDeformation,
+  rotatePart,
+  turnPartSmoothly,
+  type Rig,
+  type TriMesh,
+} from '@hone/core';
 import { parseFlags, parseNumber, parsePoint } from '../args.ts';
 import { encodePng } from '../io/encodePng.ts';
 import { rigInput } from '../io/rigInput.ts';
@@ -6,30 +16,99 @@ import { writeFileAtomic } from '../io/writeFileAtomic.ts';
 import { CliError, aboutFile, type Output } from '../output.ts';
 import { rigFlags, rigOptionsFrom } from './rigOptions.ts';
 
+/** A deformed mesh: rest and deformed vertices `[x0, y0, ...]` (image pixels) over the same triangles. */
+interface Deformed {
+  rest: Float64Array;
+  deformed: Float64Array;
+  triangles: Uint32Array;
+}
+
+const usage =
+  'pose takes one picture and one of: --at X,Y --rotate DEG [--smooth] | --ik X,Y:TX,TY | --drag X,Y:TX,TY [--pin X,Y ...]; and -o out.png';
+
 /**
- * `hone pose <picture> --at X,Y --rotate DEG -o out.png`: the picture with the part a click at X,Y picks
- * turned by DEG degrees about its pivot (positive = clockwise on screen), same size as the input.
+ * `hone pose <picture> -o out.png` with one of three modes, all in picture pixels:
+ * - `--at X,Y --rotate DEG`: the paper's FK — the part a click at X,Y picks turns DEG degrees (clockwise on
+ *   screen) about its pivot; rigid on the contour CDT, or with `--smooth` skinned on a refined mesh
+ *   (children carried, joints blended);
+ * - `--ik X,Y:TX,TY`: the limb end nearest X,Y dragged to TX,TY (IK), skinned;
+ * - `--drag X,Y:TX,TY [--pin X,Y ...]`: ARAP manipulation of the refined mesh (default pin: the root joint).
+ * `--mesh-out mesh.json` also writes `{rest, deformed, triangles}`.
  */
 export async function runPose(args: string[], _out: Output): Promise<void> {
   const { values, positionals } = parseFlags(args, {
     at: { type: 'string' },
     rotate: { type: 'string' },
+    smooth: { type: 'boolean' },
+    ik: { type: 'string' },
+    drag: { type: 'string' },
+    pin: { type: 'string', multiple: true },
+    density: { type: 'string' },
+    'mesh-out': { type: 'string' },
     output: { type: 'string', short: 'o' },
     ...rigFlags,
   });
-  if (positionals.length !== 1) throw new CliError('', 'pose takes one picture: hone pose <picture> --at X,Y --rotate DEG -o out.png');
+  if (positionals.length !== 1) throw new CliError('', usage);
   if (!values.output) throw new CliError('', 'pose needs -o out.png');
-  const [x, y] = parsePoint(values.at, '--at');
-  const degrees = parseNumber(values.rotate, '--rotate');
+  const modes = [values.at !== undefined || values.rotate !== undefined, values.ik !== undefined, values.drag !== undefined].filter(Boolean).length;
+  if (modes !== 1) throw new CliError('', usage);
+  const density = parseNumber(values.density, '--density', 1);
   const path = positionals[0];
   const { rig, picture } = await rigInput(path, rigOptionsFrom(values));
   if (!picture || !rig.mask) throw new CliError(path, 'pose needs a picture, not a stroke file');
-  const posed = await aboutFile(path, () => {
+  const mask = rig.mask;
+  const result = await aboutFile(path, () => {
+    if (values.ik !== undefined) {
+      const [x, y, tx, ty] = parseDrag(values.ik, '--ik');
+      const deformation = prepareDeformation(rig, { density });
+      return meshOf(deformation.mesh, dragLimbEnd(rig, deformation, x, y, tx, ty).vertices);
+    }
+    if (values.drag !== undefined) {
+      const [x, y, tx, ty] = parseDrag(values.drag, '--drag');
+      const deformation = prepareDeformation(rig, { density });
+      const pins = values.pin?.length ? values.pin.flatMap((p) => parsePoint(p, '--pin')) : rootPin(rig, deformation.hierarchy.root);
+      return meshOf(deformation.mesh, dragWithPins(deformation.mesh, Float64Array.from(pins), x, y, tx, ty).vertices);
+    }
+    const [x, y] = parsePoint(values.at, '--at');
+    const angle = (parseNumber(values.rotate, '--rotate') * Math.PI) / 180;
+    if (values.smooth) {
+      const deformation = prepareDeformation(rig, { density });
+      return meshOf(deformation.mesh, turnPartSmoothly(rig, deformation, x, y, angle).vertices);
+    }
     const part = pickPart(rig.skeleton, rig.mesh, x, y);
     const pivotX = rig.skeleton.joints[2 * part.pivotJoint];
     const pivotY = rig.skeleton.joints[2 * part.pivotJoint + 1];
-    const deformed = rotatePart(rig.mesh.vertices, rig.mesh.triangles, part.triangles, pivotX, pivotY, (degrees * Math.PI) / 180);
-    return posePicture(picture, rig.mask!, rig.mesh.vertices, deformed, rig.mesh.triangles);
+    return meshOf(rig.mesh, rotatePart(rig.mesh.vertices, rig.mesh.triangles, part.triangles, pivotX, pivotY, angle));
   });
-  await writeFileAtomic(values.output, await encodePng(posed));
+  const posed = posePicture(picture, mask, result.rest, result.deformed, result.triangles);
+  const png = await encodePng(posed);
+  if (values['mesh-out']) await writeFileAtomic(values['mesh-out'], `${JSON.stringify(meshJson(result))}\n`);
+  await writeFileAtomic(values.output, png);
+}
+
+function meshOf(mesh: TriMesh, deformed: Float64Array): Deformed {
+  return { rest: mesh.vertices, deformed, triangles: mesh.triangles };
+}
+
+function rootPin(rig: Rig, root: number): number[] {
+  return [rig.skeleton.joints[2 * root], rig.skeleton.joints[2 * root + 1]];
+}
+
+/** Reads `X,Y:TX,TY`. */
+function parseDrag(text: string, flag: string): [number, number, number, number] {
+  const [from, to] = text.split(':');
+  if (to === undefined) throw new CliError('', `${flag} needs X,Y:TX,TY (from a point to a target, picture pixels)`, 'BAD_COORDINATES');
+  return [...parsePoint(from, flag), ...parsePoint(to, flag)];
+}
+
+const round = (v: number) => Math.round(v * 1000) / 1000;
+
+/** The `--mesh-out` JSON: `{rest: [[x, y], ...], deformed: [[x, y], ...], triangles: [[a, b, c], ...]}`. */
+function meshJson({ rest, deformed, triangles }: Deformed) {
+  const points = (flat: Float64Array) => Array.from({ length: flat.length / 2 }, (_, i) => [round(flat[2 * i]), round(flat[2 * i + 1])]);
+  return {
+    rest: points(rest),
+    deformed: points(deformed),
+    triangles: Array.from({ length: triangles.length / 3 }, (_, t) => [triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]]),
+  };
 }

@@ -1,0 +1,45 @@
+import type { TriMesh } from '../types.ts';
+import { precomputeArap } from '../arap/precomputeArap.ts';
+import { solveArap } from '../arap/solveArap.ts';
+import { HoneError } from '../errors.ts';
+
+/**
+ * ARAP manipulation (Igarashi et al. 2005) on a mesh: vertices nearest the pins stay; the vertex nearest
+ * (x, y) is dragged to (targetX, targetY). All coordinates in image pixels.
+ * @param mesh The mesh to deform (usually the refined deformation mesh).
+ * @param pins `[x0, y0, ...]` pin positions; each snaps to its nearest vertex.
+ * @returns The deformed vertices `[x0, y0, ...]` and the vertex ids used as handles (pins, then the dragged one).
+ * @throws HoneError `BAD_COORDINATES` for non-finite points.
+ */
+export function dragWithPins(mesh: TriMesh, pins: Float64Array, x: number, y: number, targetX: number, targetY: number) {
+  if (![x, y, targetX, targetY, ...pins].every(Number.isFinite)) throw new HoneError('BAD_COORDINATES', 'ARAP needs finite points');
+  const dragged = nearestVertex(mesh.vertices, x, y);
+  const handles: number[] = [];
+  for (let i = 0; i + 1 < pins.length; i += 2) {
+    const v = nearestVertex(mesh.vertices, pins[i], pins[i + 1]);
+    if (v !== dragged && !handles.includes(v)) handles.push(v);
+  }
+  handles.push(dragged);
+  const targets = new Float64Array(2 * handles.length);
+  handles.forEach((v, k) => {
+    targets[2 * k] = mesh.vertices[2 * v];
+    targets[2 * k + 1] = mesh.vertices[2 * v + 1];
+  });
+  targets[2 * handles.length - 2] = targetX;
+  targets[2 * handles.length - 1] = targetY;
+  const vertices = solveArap(precomputeArap(mesh, Int32Array.from(handles)), targets);
+  return { vertices, handles: Int32Array.from(handles) };
+}
+
+function nearestVertex(vertices: Float64Array, x: number, y: number): number {
+  let best = 0;
+  let bestDistance = Infinity;
+  for (let v = 0; v < vertices.length / 2; v++) {
+    const d = (vertices[2 * v] - x) ** 2 + (vertices[2 * v + 1] - y) ** 2;
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = v;
+    }
+  }
+  return best;
+}
