@@ -21,6 +21,7 @@ type Hone = {
   toClient(x: number, y: number): { x: number; y: number };
   pick(x: number, y: number): { bone: number; pivotJoint: number; tipJoint: number; triangles: number[] } | null;
   setLayer(name: string, on: boolean): void;
+  setDeformMode(mode: 'smooth' | 'rigid'): void;
 };
 declare const window: Window & { __hone: Hone };
 
@@ -106,6 +107,10 @@ describe('the newcomer’s path', () => {
   });
 
   it('hover shows the region a click moves; a drag turns the limb; the pose stays; undo and redo', async () => {
+    // The paper's rigid region mode (the editor's default is now smooth skinning, tested in deform.e2e.ts):
+    // core's smooth weights leave a forearm's tip almost still on char1 (see the report), so this walk, which
+    // asserts the paper's behaviour pixel by pixel, runs in "Rigid (paper)".
+    await page.evaluate(() => window.__hone.setDeformMode('rigid'));
     const { tip, other, at, far } = await limb(true);
     const c = await toClient(at);
     await page.mouse.move(c.x, c.y);
@@ -174,6 +179,7 @@ describe('the newcomer’s path', () => {
     expect((await state()).pose).toHaveLength(0);
     await page.keyboard.press('Control+z');
     expect((await state()).pose).toHaveLength(2);
+    await page.evaluate(() => window.__hone.setDeformMode('smooth'));
     expect(errors).toEqual([]);
   });
 

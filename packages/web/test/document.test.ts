@@ -13,12 +13,12 @@ const replace = (before: Snapshot, n: number): Command => ({
 describe('document model', () => {
   it('executes, undoes and redoes a rotation', () => {
     let doc = execute(emptyDoc(), rot(0.5));
-    expect(doc.current.pose.map((c) => c.angle)).toEqual([0.5]);
+    expect(doc.current.pose.map((c) => (c as RotateCommand).angle)).toEqual([0.5]);
     doc = undo(doc);
     expect(doc.current.pose).toEqual([]);
     expect(doc.undone).toHaveLength(1);
     doc = redo(doc);
-    expect(doc.current.pose.map((c) => c.angle)).toEqual([0.5]);
+    expect(doc.current.pose.map((c) => (c as RotateCommand).angle)).toEqual([0.5]);
   });
 
   it('undo and redo with empty stacks change nothing', () => {
@@ -32,7 +32,7 @@ describe('document model', () => {
     doc = undo(doc);
     doc = execute(doc, rot(3));
     expect(doc.undone).toEqual([]);
-    expect(doc.current.pose.map((c) => c.angle)).toEqual([1, 3]);
+    expect(doc.current.pose.map((c) => (c as RotateCommand).angle)).toEqual([1, 3]);
     expect(redo(doc)).toBe(doc);
   });
 
@@ -43,7 +43,7 @@ describe('document model', () => {
     expect(doc.current.pose).toEqual([]);
     expect(resetPoseCommand(doc.current)).toBeNull();
     doc = undo(doc);
-    expect(doc.current.pose.map((c) => [c.angle, c.bone])).toEqual([[1, 0], [2, 3]]);
+    expect(doc.current.pose.map((c) => [(c as RotateCommand).angle, (c as RotateCommand).bone])).toEqual([[1, 0], [2, 3]]);
   });
 
   it('replacing the rig drops the pose and undo brings back rig and pose', () => {

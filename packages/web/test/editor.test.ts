@@ -1,7 +1,7 @@
 import { beforeEach, describe, expect, it } from 'vitest';
 import { Editor, strokeFrame } from '../src/editor/Editor.ts';
 import type { PipelineService } from '../src/editor/PipelineService.ts';
-import type { RigData } from '../src/model/types.ts';
+import type { RigData, RotateCommand } from '../src/model/types.ts';
 import { triangleAt } from '../src/model/barycentric.ts';
 import { crossStroke, strokePipeline } from './helpers/strokePipeline.ts';
 
@@ -81,15 +81,31 @@ describe('editor tools, headless', () => {
     ed.pointerUp({ x: px + r * Math.cos(a0 + expected), y: py + r * Math.sin(a0 + expected) });
     expect(ed.state.name).toBe('pose.hovering');
     expect(ed.current.pose).toHaveLength(1);
-    expect(ed.current.pose[0].angle).toBeCloseTo(expected, 9);
+    expect((ed.current.pose[0] as RotateCommand).angle).toBeCloseTo(expected, 9);
     const posed = ed.posed()!.vertices;
     const m = moved(rest, posed);
     expect(m.length).toBeGreaterThan(3);
-    // Moved vertices are exactly the right arm's: rotated about the pivot, distance kept.
+    // Moved vertices are exactly the right arm's. Smooth skinning (deliberate change from the paper's rigid
+    // turn): beyond the blend band (4.5 × the armpit's distance, about 127 px) they turn about the pivot with
+    // their distance kept; inside it the blend pulls them in, never out.
+    let beyond = 0;
     for (const v of m) {
       expect(rest[2 * v]).toBeGreaterThan(300);
-      expect(Math.hypot(posed[2 * v] - px, posed[2 * v + 1] - py)).toBeCloseTo(Math.hypot(rest[2 * v] - px, rest[2 * v + 1] - py), 6);
+      const r0 = Math.hypot(rest[2 * v] - px, rest[2 * v + 1] - py);
+      const r1 = Math.hypot(posed[2 * v] - px, posed[2 * v + 1] - py);
+      if (r0 > 135) {
+        beyond++;
+        expect(r1).toBeCloseTo(r0, 6);
+      } else expect(r1).toBeLessThanOrEqual(r0 + 1e-9);
     }
+    expect(beyond).toBeGreaterThan(3);
+    // The paper's rigid mode keeps every moved vertex's distance.
+    ed.setDeformMode('rigid');
+    const rigid = ed.posed()!.vertices;
+    for (const v of moved(rest, rigid)) {
+      expect(Math.hypot(rigid[2 * v] - px, rigid[2 * v + 1] - py)).toBeCloseTo(Math.hypot(rest[2 * v] - px, rest[2 * v + 1] - py), 4);
+    }
+    ed.setDeformMode('smooth');
     // The tip joint went with it: now below-right of the pivot (clockwise on screen).
     const tip = ed.posed()!.joints;
     expect(tip[2 * part.tipJoint + 1]).toBeGreaterThan(py + 50);
@@ -131,14 +147,14 @@ describe('editor tools, headless', () => {
     const a = Math.PI / 4, r = 120;
     ed.pointerMove({ x: px + r * Math.cos(a / 2), y: py + r * Math.sin(a / 2) });
     ed.pointerUp({ x: px + r * Math.cos(a), y: py + r * Math.sin(a) });
-    expect(ed.current.pose[0].angle).toBeCloseTo(a - Math.atan2(300 - py, 420 - px), 9);
+    expect((ed.current.pose[0] as RotateCommand).angle).toBeCloseTo(a - Math.atan2(300 - py, 420 - px), 9);
     // (px + 100 cos 45°, py + 100 sin 45°) is empty paper at rest, and the arm after the turn.
     const p = { x: px + 100 * Math.cos(a), y: py + 100 * Math.sin(a) };
     const rig = ed.current.rig!;
     expect(triangleAt(rig.mesh, rig.mesh.vertices, p.x, p.y)).toBe(-1);
     const part = ed.pickAt(p);
     expect(part?.bone).toBe(arm);
-    expect(part?.triangles).toEqual(ed.current.pose[0].region);
+    expect(part?.triangles).toEqual((ed.current.pose[0] as RotateCommand).region);
   });
 
   it('Escape during a drag cancels it and commits nothing', () => {

@@ -14,6 +14,10 @@ describe('keyboard shortcuts', () => {
   it('maps single keys and ignores the rest', () => {
     expect(key('v')).toBe('tool-pose');
     expect(key('p')).toBe('tool-pen');
+    expect(key('i')).toBe('tool-ik');
+    expect(key('a')).toBe('tool-arap');
+    expect(key('g')).toBe('set-root');
+    expect(key('k')).toBe('toggle-rigid');
     expect(key('r')).toBe('reset');
     expect(key('Escape')).toBe('cancel');
     expect(key('3')).toBe('layer-axis');

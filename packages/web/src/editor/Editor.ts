@@ -1,16 +1,21 @@
 import { pickPart } from '../../../core/src/pick/pickPart.ts';
 import type { PickedPart } from '../../../core/src/types.ts';
-import { execute, emptyDoc, redo, resetPoseCommand, undo } from '../model/document.ts';
-import { applyRotation, posePoints, restPoints, type PosedPoints } from '../model/posePoints.ts';
+import { execute, emptyDoc, redo, resetPoseCommand, setLimitCommand, setRootCommand, togglePinCommand, undo } from '../model/document.ts';
+import { foldPose, posePoints, type FoldedPose, type PosedPoints } from '../model/posePoints.ts';
+import { deformationOf, type Deformation, type DeformMode } from '../model/deformation.ts';
 import { triangleAt } from '../model/barycentric.ts';
-import type { Command, Doc, PictureInfo, RigData, Snapshot } from '../model/types.ts';
+import type { Command, Doc, PictureInfo, PoseEdit, RigData, Snapshot } from '../model/types.ts';
 import type { ImagePoint, ToolContext, ToolState } from '../tools/ToolState.ts';
 import { poseIdle } from '../tools/pose/Idle.ts';
 import { penIdle } from '../tools/pen/Idle.ts';
+import { ikIdle } from '../tools/ik/Idle.ts';
+import { arapIdle } from '../tools/arap/Idle.ts';
 import { toEditorError, type EditorError, type PipelineService } from './PipelineService.ts';
 
 /** The tools a user can hold. */
-export type ToolName = 'pose' | 'pen';
+export type ToolName = 'pose' | 'ik' | 'arap' | 'pen';
+
+const idleOf: Record<ToolName, ToolState> = { pose: poseIdle, ik: ikIdle, arap: arapIdle, pen: penIdle };
 
 /** Size of the canvas an outline is drawn on when there is no picture yet. */
 const defaultCanvas = { width: 1024, height: 768 };
@@ -26,6 +31,18 @@ export class Editor {
   state: ToolState = poseIdle;
   hover: PickedPart | null = null;
   preview: { part: PickedPart; angle: number } | null = null;
+  /** An IK or ARAP edit being dragged, not yet committed. */
+  draft: PoseEdit | null = null;
+  /** The joint under the pointer in IK mode (a limb end that can be dragged). */
+  hoverJoint: number | null = null;
+  /** The joint selected for the side panel (root, limits). */
+  selectedJoint: number | null = null;
+  /** The deformation vertex held in an ARAP drag. */
+  arapHandle: number | null = null;
+  /** Smooth skinning (default) or the paper's rigid regions. */
+  deformMode: DeformMode = 'smooth';
+  /** How near (image pixels) the pointer must be to a joint or pin to grab it; the page sets it from its zoom. */
+  grabRadius = 12;
   stroke: readonly number[] | null = null;
   lastError: EditorError | null = null;
   /** Pipeline requests in flight. */
@@ -33,7 +50,8 @@ export class Editor {
   /** A message for the status line (what just happened). */
   notice = '';
   private listeners = new Set<() => void>();
-  private posedCache: { snapshot: Snapshot; points: PosedPoints } | null = null;
+  private foldCache: { snapshot: Snapshot; mode: DeformMode; deformation: Deformation; pose: FoldedPose; points: PosedPoints } | null = null;
+  private failedRig: RigData | null = null;
   /** Each rig request takes a ticket; only the newest ticket's answer is used (stale results are ignored). */
   private ticket = 0;
   private nextPictureId = 1;
@@ -59,25 +77,71 @@ export class Editor {
     return this.nextPictureId++;
   }
 
-  // ---- pose -------------------------------------------------------------------------------
+  // ---- pose ----------------------------------------------------------------------------
 
-  /** Mesh vertices and joints in the committed pose (cached per snapshot). */
+  /** The rig's deformation mesh, hierarchy and weights for the document's root; null without a rig or when it cannot be built. */
+  deformation(): Deformation | null {
+    const s = this.doc.current;
+    if (!s.rig || s.rig === this.failedRig) return null;
+    try {
+      return deformationOf(s.rig, s.rootJoint);
+    } catch (e) {
+      this.failedRig = s.rig;
+      this.lastError = toEditorError(e);
+      return null;
+    }
+  }
+
+  /** The committed pose, folded (cached per snapshot and deformation mode). */
+  folded(): FoldedPose | null {
+    this.posed();
+    return this.foldCache?.snapshot === this.doc.current ? this.foldCache.pose : null;
+  }
+
+  /** Joints, CDT vertices and deformation-mesh vertices in the committed pose (cached per snapshot). */
   posed(): PosedPoints | null {
     const s = this.doc.current;
     if (!s.rig) return null;
-    if (this.posedCache?.snapshot !== s) this.posedCache = { snapshot: s, points: posePoints(s.rig, s.pose) };
-    return this.posedCache.points;
+    const c = this.foldCache;
+    if (c && c.snapshot === s && c.mode === this.deformMode) return c.points;
+    const d = this.deformation();
+    if (!d) return null;
+    const weights = this.weights(d);
+    const pose = foldPose(s.rig, d, weights, s.pose);
+    this.foldCache = { snapshot: s, mode: this.deformMode, deformation: d, pose, points: posePoints(s.rig, d, weights, pose) };
+    return this.foldCache.points;
   }
 
-  /** What is shown: the committed pose plus the rotation being dragged. */
+  /** What is shown: the committed pose plus the rotation or IK/ARAP edit being dragged. */
   shown(): PosedPoints | null {
     const base = this.posed();
     const rig = this.doc.current.rig;
-    if (!base || !rig || !this.preview) return base;
-    return applyRotation(rig, base, { pivotJoint: this.preview.part.pivotJoint, region: this.preview.part.triangles }, this.preview.angle);
+    const d = this.deformation();
+    if (!base || !rig || !d || (!this.preview && !this.draft)) return base;
+    return posePoints(rig, d, this.weights(d), this.withDraft()!);
   }
 
-  // ---- input ------------------------------------------------------------------------------
+  /** The committed pose with the edit in progress folded in (the committed pose when nothing is dragged). */
+  withDraft(): FoldedPose | null {
+    const rig = this.doc.current.rig;
+    const d = this.deformation();
+    const pose = this.folded();
+    if (!rig || !d || !pose) return null;
+    const edit = this.preview ? previewEdit(this.preview) : this.draft;
+    return edit ? foldPose(rig, d, this.weights(d), [edit], pose) : pose;
+  }
+
+  private weights(d: Deformation) {
+    return this.deformMode === 'smooth' ? d.smooth : d.rigid;
+  }
+
+  setDeformMode(mode: DeformMode): void {
+    if (mode === this.deformMode) return;
+    this.deformMode = mode;
+    this.changed();
+  }
+
+    // ---- input ------------------------------------------------------------------------------
 
   pointerDown(p: ImagePoint): void {
     this.state = this.state.pointerDown?.(this.context, p) ?? this.state;
@@ -110,9 +174,12 @@ export class Editor {
     if (this.tool === tool) return;
     this.state.cancel?.(this.context);
     this.tool = tool;
-    this.state = tool === 'pose' ? poseIdle : penIdle;
+    this.state = idleOf[tool];
     this.hover = null;
+    this.hoverJoint = null;
+    this.arapHandle = null;
     this.preview = null;
+    this.draft = null;
     this.changed();
   }
 
@@ -124,7 +191,7 @@ export class Editor {
   }
 
   undo(): void {
-    if (this.state.name === 'pose.rotating' || this.state.name === 'pen.drawing') this.cancel();
+    if (/\.(rotating|drawing|dragging)$/.test(this.state.name)) this.cancel();
     this.doc = undo(this.doc);
     this.hover = null;
     this.changed();
@@ -139,6 +206,32 @@ export class Editor {
   resetPose(): void {
     const cmd = resetPoseCommand(this.doc.current);
     if (cmd) this.commit(cmd);
+  }
+
+  /** Hangs the hierarchy from `joint` (undefined: core's default); clears the pose (undoable). */
+  setRoot(joint: number | undefined): void {
+    const d = this.deformation();
+    if (!d) return;
+    const cmd = setRootCommand(this.doc.current, joint, d.hierarchy.root);
+    if (cmd) this.commit(cmd);
+  }
+
+  /** Limits the local angle of the bone that joins `joint` to its parent to [min, max] radians (NaN: no bound). */
+  setJointLimit(joint: number, min: number, max: number): void {
+    const d = this.deformation();
+    const bone = d ? d.hierarchy.jointBone[joint] : -1;
+    if (!d || bone < 0) return;
+    const cmd = setLimitCommand(this.doc.current, bone, d.hierarchy.boneHead.length, min, max);
+    if (cmd) this.commit(cmd);
+  }
+
+  /** The limits [min, max] (radians, NaN: none) of the bone joining `joint` to its parent, or null for the root. */
+  jointLimit(joint: number): [number, number] | null {
+    const d = this.deformation();
+    const bone = d ? d.hierarchy.jointBone[joint] : -1;
+    if (!d || bone < 0) return null;
+    const l = this.doc.current.limits;
+    return l ? [l[2 * bone], l[2 * bone + 1]] : [NaN, NaN];
   }
 
   // ---- pipeline ---------------------------------------------------------------------------
@@ -184,6 +277,7 @@ export class Editor {
       this.lastError = null;
       this.notice = label;
       this.hover = null;
+      this.selectedJoint = null;
       this.commit({ type: 'replace', label, before, after: { picture, rig, pose: [], detail } });
       return true;
     } catch (e) {
@@ -217,7 +311,49 @@ export class Editor {
     submitStroke: (points) => {
       void this.openStroke(points);
     },
+    rig: () => this.doc.current.rig,
+    deformation: () => this.deformation(),
+    pose: () => this.folded(),
+    shown: () => this.shown(),
+    limits: () => this.doc.current.limits,
+    pins: () => this.doc.current.pins ?? new Int32Array(0),
+    setDraft: (edit) => {
+      this.draft = edit;
+    },
+    setHoverJoint: (j) => {
+      this.hoverJoint = j;
+    },
+    setHandle: (v) => {
+      this.arapHandle = v;
+    },
+    selectJoint: (j) => {
+      this.selectedJoint = j;
+    },
+    togglePin: (v) => this.commit(togglePinCommand(this.doc.current, v)),
+    grabRadius: () => this.grabRadius,
+    jointNear: (p, movable) => this.jointNear(p, movable),
+    notify: (message) => {
+      this.notice = message;
+    },
   };
+
+  /** The posed joint nearest to p within the grab radius (only joints with a bone to their parent when `movable`), or null. */
+  jointNear(p: ImagePoint, movable = false): number | null {
+    const points = this.posed();
+    const d = this.deformation();
+    if (!points || !d) return null;
+    let best: number | null = null;
+    let bestDistance = this.grabRadius;
+    for (let j = 0; j < points.joints.length >> 1; j++) {
+      if (movable && d.hierarchy.jointBone[j] < 0) continue;
+      const distance = Math.hypot(points.joints[2 * j] - p.x, points.joints[2 * j + 1] - p.y);
+      if (distance <= bestDistance) {
+        best = j;
+        bestDistance = distance;
+      }
+    }
+    return best;
+  }
 
   /** The part a click at p would move, picked on the posed skeleton; null outside the character. */
   pickAt(p: ImagePoint): PickedPart | null {
@@ -233,6 +369,11 @@ export class Editor {
  * The canvas a drawn outline lives on: the current frame, grown (and the outline shifted right/down when
  * it reaches past the top or left edge) so that the whole outline and a margin fit inside it.
  */
+function previewEdit(preview: { part: PickedPart; angle: number }): PoseEdit {
+  const { part, angle } = preview;
+  return { type: 'rotate', bone: part.bone, pivotJoint: part.pivotJoint, tipJoint: part.tipJoint, region: part.triangles, angle };
+}
+
 export function strokeFrame(points: Float64Array, frame: { width: number; height: number }): { points: Float64Array; width: number; height: number } {
   let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
   for (let i = 0; i < points.length; i += 2) {

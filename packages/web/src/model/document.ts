@@ -9,9 +9,17 @@ export function emptyDoc(detail = 0.5): Doc {
 export function applyCommand(s: Snapshot, cmd: Command): Snapshot {
   switch (cmd.type) {
     case 'rotate':
+    case 'ik':
+    case 'arap':
       return { ...s, pose: [...s.pose, cmd] };
     case 'resetPose':
       return { ...s, pose: [] };
+    case 'setRoot':
+      return { ...s, pose: [], rootJoint: cmd.after };
+    case 'limits':
+      return { ...s, limits: cmd.after };
+    case 'pins':
+      return { ...s, pins: cmd.after };
     case 'replace':
       return cmd.after;
   }
@@ -21,9 +29,17 @@ export function applyCommand(s: Snapshot, cmd: Command): Snapshot {
 export function revertCommand(s: Snapshot, cmd: Command): Snapshot {
   switch (cmd.type) {
     case 'rotate':
+    case 'ik':
+    case 'arap':
       return { ...s, pose: s.pose.slice(0, -1) };
     case 'resetPose':
       return { ...s, pose: cmd.removed };
+    case 'setRoot':
+      return { ...s, pose: cmd.removed, rootJoint: cmd.before };
+    case 'limits':
+      return { ...s, limits: cmd.before };
+    case 'pins':
+      return { ...s, pins: cmd.before };
     case 'replace':
       return cmd.before;
   }
@@ -51,4 +67,34 @@ export function redo(doc: Doc): Doc {
 /** A command that resets the pose, or null when the pose is already the rest pose. */
 export function resetPoseCommand(s: Snapshot): Command | null {
   return s.pose.length === 0 ? null : { type: 'resetPose', removed: s.pose };
+}
+
+/** A command that hangs the hierarchy from `joint` (clearing the pose), or null when it already is the root. */
+export function setRootCommand(s: Snapshot, joint: number | undefined, currentRoot: number): Command | null {
+  if (joint === s.rootJoint || (joint !== undefined && joint === currentRoot && s.pose.length === 0)) return null;
+  return { type: 'setRoot', before: s.rootJoint, after: joint, removed: s.pose };
+}
+
+/**
+ * A command that sets bone `bone`'s limits to [min, max] radians (NaN: no bound), or null when nothing changes.
+ * `boneCount` sizes a fresh limits array.
+ */
+export function setLimitCommand(s: Snapshot, bone: number, boneCount: number, min: number, max: number): Command | null {
+  const before = s.limits;
+  const after = before ? Float64Array.from(before) : new Float64Array(2 * boneCount).fill(NaN);
+  after[2 * bone] = min;
+  after[2 * bone + 1] = max;
+  if (before && Object.is(before[2 * bone], min) && Object.is(before[2 * bone + 1], max)) return null;
+  if (!before && Number.isNaN(min) && Number.isNaN(max)) return null;
+  return { type: 'limits', before, after };
+}
+
+/** A command that adds a pin at vertex `v`, or removes it when it is pinned already. */
+export function togglePinCommand(s: Snapshot, v: number): Command {
+  const before = s.pins;
+  const list = before ? Array.from(before) : [];
+  const at = list.indexOf(v);
+  if (at >= 0) list.splice(at, 1);
+  else list.push(v);
+  return { type: 'pins', before, after: Int32Array.from(list) };
 }

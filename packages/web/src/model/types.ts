@@ -31,33 +31,89 @@ export interface PictureInfo {
   readonly stroke?: Float64Array;
 }
 
-/** One rotation of one part: the paper's step 5, held as data. */
+/** One rotation of one part: the paper's step 5, held as data (replayed as a turn of the picked bone, carrying its children). */
 export interface RotateCommand {
   readonly type: 'rotate';
   /** The bone that was picked. */
   readonly bone: number;
   /** The joint the part turns about. */
   readonly pivotJoint: number;
-  /** The moving triangles (ids into `rig.mesh`), sorted ascending. */
+  /** The bone's other joint (when absent: the other end of `bone`). */
+  readonly tipJoint?: number;
+  /** The picked triangles (ids into `rig.mesh`), sorted ascending: what the paper's rigid mode moves. */
   readonly region: Uint32Array;
   /** Angle in radians, positive = clockwise on screen. */
   readonly angle: number;
 }
 
+/** One inverse-kinematics drag: the chain's bones and their new local angles (radians, relative to the parent). */
+export interface IKCommand {
+  readonly type: 'ik';
+  /** The joint that was dragged (a limb's end). */
+  readonly endJoint: number;
+  /** Bone ids of the chain, base first. */
+  readonly bones: Uint32Array;
+  /** The chain bones' local angles after the drag, one per entry of `bones`. */
+  readonly angles: Float64Array;
+  /** Where the end joint was dragged to, image pixels. */
+  readonly target: readonly [number, number];
+}
+
+/**
+ * One ARAP drag: the absolute shape of the deformation mesh after it, `[x0, y0, ...]` image pixels, one point per
+ * deformation-mesh vertex. Later FK/IK edits compose with it: the shape is carried by the skinning as a
+ * sculpted rest (see `foldPose`).
+ */
+export interface ArapCommand {
+  readonly type: 'arap';
+  readonly shape: Float64Array;
+}
+
+/** An edit of the pose, replayed in order over the rest pose. */
+export type PoseEdit = RotateCommand | IKCommand | ArapCommand;
+
 /** Everything the document holds at one moment. */
 export interface Snapshot {
   readonly picture: PictureInfo | null;
   readonly rig: RigData | null;
-  /** The pose: rotations applied in order to the rest mesh. */
-  readonly pose: readonly RotateCommand[];
+  /** The pose: edits applied in order to the rest pose (forward kinematics over the bone hierarchy). */
+  readonly pose: readonly PoseEdit[];
   /** Detail used to build `rig`, in [0, 1]. */
   readonly detail: number;
+  /** The root joint of the bone hierarchy; absent: core's choice (the most central branch point). */
+  readonly rootJoint?: number;
+  /** Joint limits, 2 per bone `[min0, max0, ...]` in radians on the bone's local angle (NaN: none); absent: none. */
+  readonly limits?: Float64Array;
+  /** ARAP pins: deformation-mesh vertex ids; absent: none. */
+  readonly pins?: Int32Array;
 }
 
 /** Clears the pose; remembers it so undo can bring it back. */
 export interface ResetPoseCommand {
   readonly type: 'resetPose';
-  readonly removed: readonly RotateCommand[];
+  readonly removed: readonly PoseEdit[];
+}
+
+/** Hangs the hierarchy from another joint; the pose (local angles of the old hierarchy) is cleared. */
+export interface SetRootCommand {
+  readonly type: 'setRoot';
+  readonly before: number | undefined;
+  readonly after: number | undefined;
+  readonly removed: readonly PoseEdit[];
+}
+
+/** Sets the joint limits (the whole array, so undo is a swap). */
+export interface SetLimitsCommand {
+  readonly type: 'limits';
+  readonly before: Float64Array | undefined;
+  readonly after: Float64Array | undefined;
+}
+
+/** Sets the ARAP pins (the whole list). */
+export interface SetPinsCommand {
+  readonly type: 'pins';
+  readonly before: Int32Array | undefined;
+  readonly after: Int32Array | undefined;
 }
 
 /** Replaces picture and/or rig (open a picture, draw an outline, change the detail). */
@@ -69,7 +125,7 @@ export interface ReplaceCommand {
 }
 
 /** Every change to the document: undoable, held as data. */
-export type Command = RotateCommand | ResetPoseCommand | ReplaceCommand;
+export type Command = PoseEdit | ResetPoseCommand | ReplaceCommand | SetRootCommand | SetLimitsCommand | SetPinsCommand;
 
 /** The document: current snapshot plus undo and redo stacks. */
 export interface Doc {

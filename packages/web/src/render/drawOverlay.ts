@@ -29,6 +29,10 @@ export const palette = {
   region: 'rgba(255, 196, 0, 0.42)',
   pivot: '#d62828',
   stroke: '#3a2e39',
+  root: '#f4a261',
+  selected: '#ff006e',
+  pin: '#ff006e',
+  handle: '#3a86ff',
 } as const;
 
 /** Everything the overlay shows at one moment. */
@@ -41,6 +45,18 @@ export interface OverlayScene {
   readonly hover: PickedPart | null;
   readonly angle: number | null;
   readonly stroke: readonly number[] | null;
+  /** The hierarchy's root joint (marked with a square), or null. */
+  readonly root?: number | null;
+  /** The joint selected in the side panel (ringed), or null. */
+  readonly selectedJoint?: number | null;
+  /** The joint an IK press would grab, or null. */
+  readonly hoverJoint?: number | null;
+  /** Where an IK drag pulls the end joint, or null. */
+  readonly ikTarget?: readonly [number, number] | null;
+  /** ARAP pins (deformation vertex ids) to show, or null. */
+  readonly pins?: Int32Array | null;
+  /** The deformation vertex held by an ARAP drag, or null. */
+  readonly handle?: number | null;
 }
 
 /** Draws the overlay layers on a 2D canvas, in image pixels mapped by `view`. */
@@ -58,6 +74,7 @@ export function drawOverlay(g: CanvasRenderingContext2D, view: View, dpr: number
     if (scene.layers.axis && scene.axisPoints) drawAxis(g, rig, scene.axisPoints, px);
     if (scene.layers.skeleton) drawSkeleton(g, rig, points.joints, px);
     if (scene.hover) drawPivot(g, points.joints, scene.hover, scene.angle, px);
+    drawMarks(g, points, scene, px);
   }
   if (scene.stroke && scene.stroke.length >= 4) drawStroke(g, scene.stroke, px);
 }
@@ -168,6 +185,50 @@ function drawPivot(g: CanvasRenderingContext2D, j: Float64Array, part: PickedPar
     g.fillStyle = palette.pivot;
     g.fillText(label, x + 14 * px, y - 14 * px);
   }
+}
+
+/** Root square, selected and hovered joint rings, the IK target, ARAP pins and handle. */
+function drawMarks(g: CanvasRenderingContext2D, points: PosedPoints, scene: OverlayScene, px: number): void {
+  const j = points.joints;
+  const ring = (x: number, y: number, r: number, colour: string, width: number) => {
+    g.beginPath();
+    g.arc(x, y, r * px, 0, 2 * Math.PI);
+    g.strokeStyle = colour;
+    g.lineWidth = width * px;
+    g.stroke();
+  };
+  if (scene.root != null && scene.layers.skeleton) {
+    const x = j[2 * scene.root], y = j[2 * scene.root + 1];
+    g.strokeStyle = palette.root;
+    g.lineWidth = 2.5 * px;
+    g.strokeRect(x - 9 * px, y - 9 * px, 18 * px, 18 * px);
+  }
+  if (scene.selectedJoint != null) ring(j[2 * scene.selectedJoint], j[2 * scene.selectedJoint + 1], 11, palette.selected, 2.5);
+  if (scene.hoverJoint != null) ring(j[2 * scene.hoverJoint], j[2 * scene.hoverJoint + 1], 14, palette.handle, 3);
+  if (scene.ikTarget) {
+    const [x, y] = scene.ikTarget;
+    g.beginPath();
+    g.moveTo(x - 8 * px, y);
+    g.lineTo(x + 8 * px, y);
+    g.moveTo(x, y - 8 * px);
+    g.lineTo(x, y + 8 * px);
+    g.strokeStyle = palette.handle;
+    g.lineWidth = 2 * px;
+    g.stroke();
+  }
+  const v = points.deformed;
+  if (scene.pins) {
+    for (const p of scene.pins) {
+      g.beginPath();
+      g.arc(v[2 * p], v[2 * p + 1], 6 * px, 0, 2 * Math.PI);
+      g.fillStyle = palette.pin;
+      g.fill();
+      g.lineWidth = 2 * px;
+      g.strokeStyle = '#fff';
+      g.stroke();
+    }
+  }
+  if (scene.handle != null) ring(v[2 * scene.handle], v[2 * scene.handle + 1], 8, palette.handle, 3);
 }
 
 function drawStroke(g: CanvasRenderingContext2D, s: readonly number[], px: number): void {

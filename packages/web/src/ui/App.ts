@@ -92,14 +92,22 @@ export class App {
     const rig = s.rig;
     if (rig !== this.shownRig) this.showRig(rig, s.picture);
     const frame = s.picture ?? (rig ? rig : null);
-    const points = this.editor.shown();
-    this.renderer.draw(this.view, this.dpr, frame, points?.vertices ?? null, paper);
+    const ed = this.editor;
+    const points = ed.shown();
+    this.renderer.draw(this.view, this.dpr, frame, points?.deformed ?? (rig ? rig.mesh.vertices : null), paper);
     const axisPoints = rig && points && this.layers.axis && this.axisBinding
       ? placePoints(rig.mesh, this.axisBinding, rig.axis.vertices, points.vertices)
       : null;
+    const d = ed.deformation();
     drawOverlay(this.overlay, this.view, this.dpr, {
       rig, points, axisPoints, layers: this.layers,
-      hover: this.editor.hover, angle: this.editor.preview?.angle ?? null, stroke: this.editor.stroke,
+      hover: ed.hover, angle: ed.preview?.angle ?? null, stroke: ed.stroke,
+      root: d ? d.hierarchy.root : null,
+      selectedJoint: ed.selectedJoint,
+      hoverJoint: ed.tool === 'ik' ? ed.hoverJoint : null,
+      ikTarget: ed.draft?.type === 'ik' ? ed.draft.target : null,
+      pins: ed.tool === 'arap' ? ed.current.pins ?? null : null,
+      handle: ed.arapHandle,
     });
     updateChrome(this);
   }
@@ -114,7 +122,10 @@ export class App {
       this.axisBinding = null;
       return;
     }
-    this.renderer.setMesh(rig.mesh.vertices, rig.mesh.triangles, rig.width, rig.height);
+    // The picture is mapped on the refined deformation mesh (the CDT itself if that cannot be built).
+    const d = this.editor.deformation();
+    const mesh = d ? d.mesh : rig.mesh;
+    this.renderer.setMesh(mesh.vertices, mesh.triangles, rig.width, rig.height);
     this.axisBinding = bindPoints(rig.mesh, rig.axis.vertices, rig.axis.vertexTriangles);
     if (picture.kind === 'stroke') {
       let tex = this.plates.get(rig);
@@ -142,6 +153,7 @@ export class App {
     const frame = this.editor.current.picture ?? { width: 1024, height: 768 };
     const stage = $('stage');
     this.view = fitView(stage.clientWidth, stage.clientHeight, frame.width, frame.height);
+    this.editor.grabRadius = 12 / this.view.scale; // 12 CSS pixels
   }
 
   // ---- input ------------------------------------------------------------------------------
@@ -167,7 +179,7 @@ export class App {
     el.addEventListener('pointercancel', () => this.editor.cancel());
     el.addEventListener('pointerleave', () => this.editor.pointerLeave());
     window.addEventListener('keydown', (e) => {
-      if (e.target instanceof HTMLInputElement && e.target.type === 'text') return;
+      if (e.target instanceof HTMLInputElement && (e.target.type === 'text' || e.target.type === 'number')) return;
       const action = actionOf(e);
       if (!action) return;
       e.preventDefault();
@@ -185,6 +197,10 @@ export class App {
       case 'open': $<HTMLInputElement>('file').click(); break;
       case 'tool-pose': ed.setTool('pose'); break;
       case 'tool-pen': ed.setTool('pen'); break;
+      case 'tool-ik': ed.setTool('ik'); break;
+      case 'tool-arap': ed.setTool('arap'); break;
+      case 'set-root': if (ed.selectedJoint !== null) ed.setRoot(ed.selectedJoint); break;
+      case 'toggle-rigid': ed.setDeformMode(ed.deformMode === 'smooth' ? 'rigid' : 'smooth'); break;
       case 'cancel': ed.cancel(); ed.lastError = null; this.requestFrame(); break;
       case 'detail-down': this.setDetail(ed.current.detail - 0.1); break;
       case 'detail-up': this.setDetail(ed.current.detail + 0.1); break;
@@ -209,6 +225,20 @@ export class App {
     }, debounceMs);
   }
 
+  /** Sets the selected joint's limits from the panel's two fields (degrees; empty: no bound). */
+  private applyLimit(): void {
+    const j = this.editor.selectedJoint;
+    if (j === null) return;
+    const read = (id: string) => {
+      const text = $<HTMLInputElement>(id).value.trim();
+      return text === '' ? NaN : (Number(text) * Math.PI) / 180;
+    };
+    let min = read('limit-min');
+    let max = read('limit-max');
+    if (min > max) [min, max] = [max, min];
+    this.editor.setJointLimit(j, min, max);
+  }
+
   get detailPending(): boolean {
     return this.detailTimer !== undefined;
   }
@@ -218,6 +248,16 @@ export class App {
     click('open', 'open');
     click('tool-pose', 'tool-pose');
     click('tool-pen', 'tool-pen');
+    click('tool-ik', 'tool-ik');
+    click('tool-arap', 'tool-arap');
+    click('set-root', 'set-root');
+    $('default-root').addEventListener('click', () => this.editor.setRoot(undefined));
+    $('rigid').addEventListener('change', () => this.editor.setDeformMode($<HTMLInputElement>('rigid').checked ? 'rigid' : 'smooth'));
+    for (const id of ['limit-min', 'limit-max']) $(id).addEventListener('change', () => this.applyLimit());
+    $('limit-clear').addEventListener('click', () => {
+      const j = this.editor.selectedJoint;
+      if (j !== null) this.editor.setJointLimit(j, NaN, NaN);
+    });
     click('undo', 'undo');
     click('redo', 'redo');
     click('reset', 'reset');

@@ -42,6 +42,10 @@ const hints: Record<string, string> = {
   'pose.rotating': 'Turning… release to keep the pose, Esc to cancel.',
   'pen.idle': 'Pen: draw a closed outline; its skeleton appears when you let go.',
   'pen.drawing': 'Drawing… let go to close the outline.',
+  'ik.idle': 'IK: drag the end of a limb (a hand, a foot); the chain back to the nearest branch point follows. Click a joint to select it.',
+  'ik.dragging': 'Following… release to keep the pose, Esc to cancel.',
+  'arap.idle': 'ARAP: click to place or remove a pin; drag any point, the pins hold.',
+  'arap.dragging': 'Pulling… release to keep the shape, Esc to cancel.',
 };
 
 /** Brings toolbar, panel and status line in line with the editor. */
@@ -50,12 +54,18 @@ export function updateChrome(app: App): void {
   const state = ed.state.name;
   $('tool-pose').setAttribute('aria-pressed', String(ed.tool === 'pose'));
   $('tool-pen').setAttribute('aria-pressed', String(ed.tool === 'pen'));
+  $('tool-ik').setAttribute('aria-pressed', String(ed.tool === 'ik'));
+  $('tool-arap').setAttribute('aria-pressed', String(ed.tool === 'arap'));
+  $<HTMLInputElement>('rigid').checked = ed.deformMode === 'rigid';
+  updateJointPanel(app);
   $<HTMLButtonElement>('undo').disabled = ed.doc.done.length === 0;
   $<HTMLButtonElement>('redo').disabled = ed.doc.undone.length === 0;
   $<HTMLButtonElement>('reset').disabled = ed.current.pose.length === 0;
   $('busy').hidden = ed.busy === 0;
   const overlay = app.overlay.canvas;
-  overlay.className = ed.tool === 'pen' ? 'pen' : state === 'pose.rotating' ? 'rotating' : state === 'pose.hovering' ? 'hovering' : '';
+  overlay.className = ed.tool === 'pen' || ed.tool === 'arap' ? 'pen'
+    : /\.(rotating|dragging)$/.test(state) ? 'rotating'
+    : state === 'pose.hovering' || (ed.tool === 'ik' && ed.hoverJoint !== null) ? 'hovering' : '';
   for (const [layer, on] of Object.entries(app.layers)) $<HTMLInputElement>(`layer-${layer}`).checked = on;
   if (!app.detailPending && ed.busy === 0) {
     $<HTMLInputElement>('detail').value = String(ed.current.detail);
@@ -71,8 +81,31 @@ export function updateChrome(app: App): void {
   const rows = rig
     ? Object.entries(rigCounts(rig)).filter(([k]) => ['source', 'joints', 'ends', 'branches', 'bends', 'bones', 'triangles', 'contourPoints'].includes(k))
     : [];
-  const html = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('') + `<dt>pose</dt><dd>${ed.current.pose.length} rotation(s)</dd>`;
+  const html = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('') + `<dt>pose</dt><dd>${ed.current.pose.length} edit(s)</dd>`;
   if (lastSummary !== html) dl.innerHTML = lastSummary = html;
 }
 
 let lastSummary = '';
+let lastJoint = '';
+
+const degrees = (r: number) => (Number.isNaN(r) ? '' : String(Math.round((r * 180) / Math.PI)));
+
+/** The side panel's joint section: the selected joint, set root, its bone's limits. */
+function updateJointPanel(app: App): void {
+  const ed = app.editor;
+  const j = ed.selectedJoint;
+  const d = ed.deformation();
+  const rig = ed.current.rig;
+  const valid = j !== null && rig !== null && j < rig.skeleton.jointKinds.length;
+  const limit = valid ? ed.jointLimit(j) : null;
+  const key = `${valid ? j : -1}|${d?.hierarchy.root}|${limit?.join(',')}`;
+  if (key === lastJoint) return;
+  lastJoint = key;
+  const kind = valid ? ['end', 'branch', 'bend'][rig.skeleton.jointKinds[j]] ?? 'joint' : '';
+  $('joint-name').textContent = valid ? `#${j} (${kind})${d?.hierarchy.root === j ? ', the root' : ''}` : 'none — click a joint';
+  $<HTMLButtonElement>('set-root').disabled = !valid || d?.hierarchy.root === j;
+  $<HTMLButtonElement>('default-root').disabled = ed.current.rootJoint === undefined;
+  for (const id of ['limit-min', 'limit-max', 'limit-clear']) $<HTMLInputElement>(id).disabled = !limit;
+  $<HTMLInputElement>('limit-min').value = limit ? degrees(limit[0]) : '';
+  $<HTMLInputElement>('limit-max').value = limit ? degrees(limit[1]) : '';
+}

@@ -30,7 +30,60 @@ export function installHooks(app: App): void {
       return ed.current.rig && rigCounts(ed.current.rig);
     },
     get pose() {
-      return ed.current.pose.map((c) => ({ bone: c.bone, pivotJoint: c.pivotJoint, angleDeg: (c.angle * 180) / Math.PI, regionSize: c.region.length }));
+      return ed.current.pose.map((c) => {
+        if (c.type === 'rotate') return { type: c.type, bone: c.bone, pivotJoint: c.pivotJoint, angleDeg: (c.angle * 180) / Math.PI, regionSize: c.region.length };
+        if (c.type === 'ik') return { type: c.type, endJoint: c.endJoint, bones: Array.from(c.bones), target: [...c.target] };
+        return { type: c.type, vertices: c.shape.length / 2 };
+      });
+    },
+    /** Local angles per bone in degrees (the folded committed pose). */
+    get anglesDeg() {
+      const f = ed.folded();
+      return f ? Array.from(f.angles, (a) => (a * 180) / Math.PI) : null;
+    },
+    /** The bone hierarchy in use: root joint, each joint's parent and bone (-1: none). */
+    get hierarchy() {
+      const d = ed.deformation();
+      return d && { root: d.hierarchy.root, jointParent: Array.from(d.hierarchy.jointParent), jointBone: Array.from(d.hierarchy.jointBone) };
+    },
+    /** The deformation mesh's size. */
+    get deformationMesh() {
+      const d = ed.deformation();
+      return d && { vertices: d.mesh.vertices.length / 2, triangles: d.mesh.triangles.length / 3, spacing: d.mesh.spacing };
+    },
+    get deformMode() {
+      return ed.deformMode;
+    },
+    get selectedJoint() {
+      return ed.selectedJoint;
+    },
+    get pins() {
+      return Array.from(ed.current.pins ?? []);
+    },
+    get limitsDeg() {
+      const l = ed.current.limits;
+      return l ? Array.from(l, (a) => (a * 180) / Math.PI) : null;
+    },
+    /** Shown positions of deformation vertices (all when `ids` is omitted), image pixels. */
+    deformed(ids?: number[]) {
+      const v = ed.shown()?.deformed;
+      if (!v) return null;
+      const list = ids ?? Array.from({ length: v.length / 2 }, (_, i) => i);
+      return list.map((i) => ({ x: v[2 * i], y: v[2 * i + 1] }));
+    },
+    /** The shown deformation vertex nearest to image (x, y). */
+    nearestVertex(x: number, y: number) {
+      const v = ed.shown()?.deformed;
+      if (!v) return -1;
+      let best = -1, bd = Infinity;
+      for (let i = 0; i < v.length / 2; i++) {
+        const dd = (v[2 * i] - x) ** 2 + (v[2 * i + 1] - y) ** 2;
+        if (dd < bd) { bd = dd; best = i; }
+      }
+      return best;
+    },
+    setDeformMode(mode: 'smooth' | 'rigid') {
+      ed.setDeformMode(mode);
     },
     get hoveredRegion() {
       return ed.hover ? Array.from(ed.hover.triangles) : null;

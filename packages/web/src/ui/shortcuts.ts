@@ -1,6 +1,6 @@
 /** What a key press asks for; the key bindings shown in the page are these. */
 export type Action =
-  | 'undo' | 'redo' | 'reset' | 'open' | 'tool-pose' | 'tool-pen' | 'cancel'
+  | 'undo' | 'redo' | 'reset' | 'open' | 'tool-pose' | 'tool-pen' | 'tool-ik' | 'tool-arap' | 'set-root' | 'toggle-rigid' | 'cancel'
   | 'layer-contour' | 'layer-triangles' | 'layer-axis' | 'layer-skeleton' | 'detail-down' | 'detail-up';
 
 /** Maps a key event to an action (null: not ours). */
@@ -15,6 +15,10 @@ export function actionOf(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 
     case 'o': return 'open';
     case 'v': return 'tool-pose';
     case 'p': return 'tool-pen';
+    case 'i': return 'tool-ik';
+    case 'a': return 'tool-arap';
+    case 'g': return 'set-root';
+    case 'k': return 'toggle-rigid';
     case 'r': return 'reset';
     case '1': return 'layer-contour';
     case '2': return 'layer-triangles';

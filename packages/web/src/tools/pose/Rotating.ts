@@ -29,8 +29,8 @@ function step(part: PickedPart, pivot: ImagePoint, lastAtan: number, angle: numb
       const final = angle + wrap(a - lastAtan);
       ctx.setPreview(null);
       if (Math.abs(final) > minAngle) {
-        ctx.commit({ type: 'rotate', bone: part.bone, pivotJoint: part.pivotJoint, region: part.triangles, angle: final });
-      }
+        ctx.commit({ type: 'rotate', bone: part.bone, pivotJoint: part.pivotJoint, tipJoint: part.tipJoint, region: part.triangles, angle: final });
+      } else ctx.selectJoint(ctx.jointNear(p)); // a click: select the joint under it for the side panel
       const next = ctx.pickAt(p);
       ctx.setHover(next);
       return next ? hovering(next) : hovering(part);

@@ -1,0 +1,203 @@
+// Deformation in the editor, in Debian's Chromium: FK over the bone hierarchy (smooth skinning), IK, ARAP.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import type { ViteDevServer } from 'vite';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { launchBrowser, openEditor, startServer, waitReady, webDir } from './harness.ts';
+import { boxDifference, shoot } from './pixels.ts';
+
+type P = { x: number; y: number };
+type Hone = {
+  state: string; tool: string;
+  pose: { type: string; angleDeg?: number; endJoint?: number; pivotJoint?: number }[];
+  pins: number[];
+  hierarchy: { root: number; jointParent: number[]; jointBone: number[] } | null;
+  skeleton(): { joints: { x: number; y: number; kind: number }[]; bones: number[] } | null;
+  toClient(x: number, y: number): P;
+  pick(x: number, y: number): { bone: number; pivotJoint: number; tipJoint: number } | null;
+  deformed(ids?: number[]): P[] | null;
+  nearestVertex(x: number, y: number): number;
+  setLayer(name: string, on: boolean): void;
+};
+declare const window: Window & { __hone: Hone };
+
+const screenshots = resolve(webDir, '../../docs/screenshots');
+let server: ViteDevServer;
+let browser: Browser;
+let page: Page;
+const errors: string[] = [];
+const hone = <K extends keyof Hone>(key: K) => page.evaluate((k) => JSON.parse(JSON.stringify(window.__hone[k as keyof Hone] ?? null)), key) as Promise<Hone[K]>;
+const toClient = (p: P) => page.evaluate((q) => window.__hone.toClient(q.x, q.y), p);
+const skeleton = async () => (await page.evaluate(() => window.__hone.skeleton()))!;
+const layers = (on: string[]) => page.evaluate((l) => ['contour', 'triangles', 'axis', 'skeleton'].forEach((n) => window.__hone.setLayer(n, l.includes(n))), on);
+const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const dist = (a: P, b: P) => Math.hypot(a.x - b.x, a.y - b.y);
+
+/** The two-bone limb (base → elbow → hand) whose hand is farthest left or right: the sample's arms. */
+async function arm(side: 'left' | 'right') {
+  const h = (await hone('hierarchy'))!;
+  const sk = await skeleton();
+  const hands = sk.joints.map((j, i) => ({ ...j, i })).filter((j) => j.kind === 0 && h.jointParent[j.i] >= 0 && h.jointParent[h.jointParent[j.i]] >= 0);
+  hands.sort((a, b) => (side === 'left' ? a.x - b.x : b.x - a.x));
+  const hand = hands[0].i;
+  const elbow = h.jointParent[hand];
+  const base = h.jointParent[elbow];
+  // The far end for "pixels that must not move": the end joint farthest from the hand.
+  const ends = sk.joints.map((j, i) => ({ ...j, i })).filter((j) => j.kind === 0);
+  const far = ends.reduce((b, j) => (dist(j, sk.joints[hand]) > dist(b, sk.joints[hand]) ? j : b));
+  return { hand, elbow, base, far, joints: sk.joints };
+}
+
+/** Presses at image point `from`, moves in `steps` to `to`, releases. */
+async function dragTo(from: P, to: P, steps = 14) {
+  const a = await toClient(from);
+  const b = await toClient(to);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  for (let k = 1; k <= steps; k++) await page.mouse.move(a.x + ((b.x - a.x) * k) / steps, a.y + ((b.y - a.y) * k) / steps);
+  await page.mouse.up();
+}
+
+async function away() {
+  await page.mouse.move(5, 845);
+  await frame();
+}
+
+async function shotWithout() {
+  await away();
+  await layers([]);
+  await frame();
+  return shoot(page);
+}
+
+beforeAll(async () => {
+  mkdirSync(screenshots, { recursive: true });
+  ({ server } = await startServer());
+  browser = await launchBrowser();
+  page = await openEditor(browser, server.resolvedUrls!.local[0], errors);
+  await waitReady(page, 60_000);
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+describe('deformation', () => {
+  it('FK: turning the upper arm carries the forearm and the hand, smoothly', async () => {
+    const { hand, elbow, base, far, joints } = await arm('right');
+    const before = await shotWithout();
+    // A press on the upper arm nearer the elbow: the pivot (the farther end) is the shoulder side.
+    const at = { x: joints[base].x + 0.65 * (joints[elbow].x - joints[base].x), y: joints[base].y + 0.65 * (joints[elbow].y - joints[base].y) };
+    const picked = (await page.evaluate((q) => window.__hone.pick(q.x, q.y), at))!;
+    expect(picked.pivotJoint).toBe(base);
+    expect(picked.tipJoint).toBe(elbow);
+    const c = await toClient(at);
+    const pv = await toClient(joints[base]);
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.down();
+    const r = dist(c, pv);
+    const a0 = Math.atan2(c.y - pv.y, c.x - pv.x);
+    for (let k = 1; k <= 12; k++) {
+      const a = a0 - ((35 * Math.PI) / 180) * (k / 12);
+      await page.mouse.move(pv.x + r * Math.cos(a), pv.y + r * Math.sin(a));
+    }
+    await page.mouse.up();
+    const pose = await hone('pose');
+    expect(pose).toHaveLength(1);
+    expect(pose[0].angleDeg).toBeCloseTo(-35, 0);
+    const now = (await skeleton()).joints;
+    // The hand went round the shoulder by the same angle, at the same distance: carried by the upper arm.
+    const turn = (j: number) => Math.atan2(now[j].y - now[base].y, now[j].x - now[base].x) - Math.atan2(joints[j].y - joints[base].y, joints[j].x - joints[base].x);
+    expect((((turn(hand) * 180) / Math.PI + 540) % 360) - 180).toBeCloseTo(-35, 0);
+    expect(dist(now[hand], now[base])).toBeCloseTo(dist(joints[hand], joints[base]), 1);
+    const after = await shotWithout();
+    const handC = await toClient(joints[hand]);
+    const farC = await toClient(far);
+    expect(boxDifference(before, after, handC.x, handC.y, 10)).toBeGreaterThan(8);
+    expect(boxDifference(before, after, farC.x, farC.y, 10)).toBeLessThan(1);
+    await layers(['contour', 'skeleton']);
+    await away();
+    writeFileSync(resolve(screenshots, 'fk-smooth.png'), (await shoot(page)).png);
+    await page.keyboard.press('r');
+    expect(errors).toEqual([]);
+  });
+
+  it('IK: dragging a hand bends the elbow and the hand reaches the target', async () => {
+    await page.keyboard.press('i');
+    expect(await hone('tool')).toBe('ik');
+    const { hand, elbow, base, far, joints } = await arm('left');
+    const before = await shotWithout();
+    // A reachable target: the hand brought in towards the shoulder and turned up a little.
+    const dx = joints[hand].x - joints[base].x;
+    const dy = joints[hand].y - joints[base].y;
+    const t = 0.7, turn = (25 * Math.PI) / 180;
+    const target = { x: joints[base].x + t * (Math.cos(turn) * dx - Math.sin(turn) * dy), y: joints[base].y + t * (Math.sin(turn) * dx + Math.cos(turn) * dy) };
+    await dragTo(joints[hand], target);
+    const pose = await hone('pose');
+    expect(pose.map((p) => p.type)).toEqual(['ik']);
+    expect(pose[0].endJoint).toBe(hand);
+    const now = (await skeleton()).joints;
+    expect(dist(now[hand], target)).toBeLessThan(3);
+    expect(dist(now[elbow], joints[elbow])).toBeGreaterThan(5); // the elbow bent
+    expect(dist(now[base], joints[base])).toBeLessThan(1e-6); // the chain stops at the branch point
+    const after = await shotWithout();
+    const handC = await toClient(joints[hand]);
+    const farC = await toClient(far);
+    expect(boxDifference(before, after, handC.x, handC.y, 10)).toBeGreaterThan(8);
+    expect(boxDifference(before, after, farC.x, farC.y, 10)).toBeLessThan(1);
+    await layers(['contour', 'skeleton']);
+    await page.mouse.move(...Object.values(await toClient(now[hand])) as [number, number]);
+    await frame();
+    writeFileSync(resolve(screenshots, 'ik-drag.png'), (await shoot(page)).png);
+    await page.keyboard.press('Control+z');
+    expect(await hone('pose')).toHaveLength(0);
+    expect(errors).toEqual([]);
+  });
+
+  it('ARAP: pins hold, the dragged point moves', async () => {
+    await page.keyboard.press('a');
+    expect(await hone('tool')).toBe('arap');
+    const { hand, far, joints } = await arm('right');
+    const sk = await skeleton();
+    // Pins on the other end joints (head and feet): click each.
+    const pinAt = sk.joints.filter((j, i) => j.kind === 0 && i !== hand).filter((j) => dist(j, joints[hand]) > 150);
+    for (const p of pinAt) {
+      const c = await toClient(p);
+      await page.mouse.click(c.x, c.y);
+    }
+    const pins = await hone('pins');
+    expect(pins).toHaveLength(pinAt.length);
+    const pinned0 = (await page.evaluate((ids) => window.__hone.deformed(ids), pins))!;
+    const before = await shotWithout();
+    const from = joints[hand];
+    const handle = await page.evaluate((q) => window.__hone.nearestVertex(q.x, q.y), from);
+    const start = (await page.evaluate((ids) => window.__hone.deformed(ids), [handle]))![0];
+    const to = { x: from.x - 40, y: from.y - 60 };
+    await dragTo(from, to);
+    const pose = await hone('pose');
+    expect(pose.map((p) => p.type)).toEqual(['arap']);
+    const moved = (await page.evaluate((ids) => window.__hone.deformed(ids), [handle]))![0];
+    expect(dist(moved, { x: start.x - 40, y: start.y - 60 })).toBeLessThan(1);
+    const pinned1 = (await page.evaluate((ids) => window.__hone.deformed(ids), pins))!;
+    for (let i = 0; i < pins.length; i++) expect(dist(pinned0[i], pinned1[i])).toBeLessThan(1e-6);
+    const after = await shotWithout();
+    for (const p of pinned0) {
+      const c = await toClient(p);
+      expect(boxDifference(before, after, c.x, c.y, 6)).toBeLessThan(2); // pixels at a pin did not move
+    }
+    // The hand's outline left its place (a box around the hand: its inside is paper-coloured before and after).
+    const handC = await toClient(from);
+    expect(boxDifference(before, after, handC.x, handC.y, 30)).toBeGreaterThan(4);
+    const farC = await toClient(far);
+    expect(boxDifference(before, after, farC.x, farC.y, 10)).toBeLessThan(2);
+    await layers(['contour', 'skeleton']);
+    await away();
+    writeFileSync(resolve(screenshots, 'arap-drag.png'), (await shoot(page)).png);
+    await page.keyboard.press('Control+z');
+    expect(await hone('pose')).toHaveLength(0);
+    await page.keyboard.press('v');
+    expect(errors).toEqual([]);
+  });
+});

@@ -1,0 +1,85 @@
+import { refineMesh, type DeformationMesh } from '../../../core/src/refine/refineMesh.ts';
+import { buildBoneHierarchy, type BoneHierarchy } from '../../../core/src/hierarchy/buildBoneHierarchy.ts';
+import { computeSkinWeights, type SkinWeights } from '../../../core/src/skin/computeSkinWeights.ts';
+import { labelBoneRegions } from '../../../core/src/skin/labelBoneRegions.ts';
+import type { RigData } from './types.ts';
+
+/** How the posed picture follows the bones. */
+export type DeformMode = 'smooth' | 'rigid';
+
+/**
+ * What the pose deforms, per rig and root: the refined mesh the picture is mapped on, the bone hierarchy,
+ * and two sets of skinning weights (smooth: core's radial blends; rigid: the paper's regions, weight 1 each).
+ */
+export interface Deformation {
+  readonly mesh: DeformationMesh;
+  readonly hierarchy: BoneHierarchy;
+  readonly smooth: SkinWeights;
+  readonly rigid: SkinWeights;
+  /** Number of contour-CDT vertices: deformation vertices `0 .. cdtVertexCount-1` are the CDT's own. */
+  readonly cdtVertexCount: number;
+}
+
+/**
+ * Vertices the deformation mesh aims at. ARAP's per-frame solve must fit a 4 ms frame and its factorisation a
+ * pointer-down; at about 2,500 vertices core solves in ~2 ms and factors in ~50 ms (measured in Node on char1),
+ * while the skinned picture still bends smoothly.
+ */
+export const targetVertices = 2500;
+
+const meshes = new WeakMap<RigData, DeformationMesh>();
+const byRoot = new WeakMap<RigData, Map<number, Deformation>>();
+
+/** The rig's deformation for a root joint (undefined: core's default root); cached. Throws core's HoneError. */
+export function deformationOf(rig: RigData, root?: number): Deformation {
+  let mesh = meshes.get(rig);
+  if (!mesh) meshes.set(rig, (mesh = refinedMesh(rig)));
+  let table = byRoot.get(rig);
+  if (!table) byRoot.set(rig, (table = new Map()));
+  const key = root ?? -1;
+  let d = table.get(key);
+  if (!d) {
+    const hierarchy = buildBoneHierarchy(rig.skeleton, root);
+    d = {
+      mesh,
+      hierarchy,
+      smooth: computeSkinWeights(mesh, rig.mesh, rig.skeleton, hierarchy),
+      rigid: rigidWeights(mesh, rig, hierarchy),
+      cdtVertexCount: rig.mesh.vertices.length >> 1,
+    };
+    table.set(key, d);
+  }
+  return d;
+}
+
+/** The refined mesh at a density that gives about `targetVertices` vertices (never finer than core's default). */
+function refinedMesh(rig: RigData): DeformationMesh {
+  const v = rig.mesh.vertices;
+  const n = v.length >> 1;
+  let perimeter = 0;
+  let twice = 0;
+  for (let i = 0, j = n - 1; i < n; j = i++) {
+    perimeter += Math.hypot(v[2 * i] - v[2 * j], v[2 * i + 1] - v[2 * j + 1]);
+    twice += v[2 * j] * v[2 * i + 1] - v[2 * i] * v[2 * j + 1];
+  }
+  // refineMesh's own estimate: n + area / (0.866 h²), h = (perimeter / n) / density.
+  const spacing = perimeter / n;
+  const interiorAtOne = Math.abs(twice) / 2 / (0.866 * spacing * spacing);
+  const density = Math.min(1, Math.max(0.05, Math.sqrt(Math.max(1, targetVertices - n) / Math.max(1, interiorAtOne))));
+  return refineMesh(rig.mesh, { density });
+}
+
+/** The paper's rigid regions as skinning weights: each vertex moves with the bone of its CDT triangle only. */
+function rigidWeights(mesh: DeformationMesh, rig: RigData, hierarchy: BoneHierarchy): SkinWeights {
+  const labels = labelBoneRegions(rig.mesh, rig.skeleton, hierarchy);
+  const count = mesh.vertices.length >> 1;
+  const boneCount = hierarchy.boneHead.length;
+  const bones = new Uint16Array(4 * count);
+  const weights = new Float32Array(4 * count);
+  for (let v = 0; v < count; v++) {
+    const label = labels[mesh.cdtTriangle[v]];
+    bones[4 * v] = label < 0 ? boneCount : label;
+    weights[4 * v] = 1;
+  }
+  return { bonesPerVertex: 4, bones, weights };
+}

@@ -1,0 +1,131 @@
+import { beforeEach, describe, expect, it } from 'vitest';
+import { Editor } from '../src/editor/Editor.ts';
+import type { ArapCommand, IKCommand } from '../src/model/types.ts';
+import { crossStroke, strokePipeline } from './helpers/strokePipeline.ts';
+
+const flush = () => new Promise((r) => setTimeout(r, 0));
+
+/** The joint nearest to (x, y) in the shown pose. */
+function jointNear(ed: Editor, x: number, y: number): number {
+  const j = ed.shown()!.joints;
+  let best = 0;
+  for (let i = 1; i < j.length / 2; i++) if (Math.hypot(j[2 * i] - x, j[2 * i + 1] - y) < Math.hypot(j[2 * best] - x, j[2 * best + 1] - y)) best = i;
+  return best;
+}
+
+function drag(ed: Editor, from: { x: number; y: number }, to: { x: number; y: number }, steps = 8) {
+  ed.pointerMove(from);
+  ed.pointerDown(from);
+  for (let k = 1; k <= steps; k++) ed.pointerMove({ x: from.x + ((to.x - from.x) * k) / steps, y: from.y + ((to.y - from.y) * k) / steps });
+  ed.pointerUp(to);
+}
+
+describe('deformation in the editor (the cross)', () => {
+  let ed: Editor;
+  let tip: number;
+  let centre: { x: number; y: number };
+  beforeEach(async () => {
+    ed = new Editor(strokePipeline());
+    await ed.openStroke(crossStroke());
+    await flush();
+    tip = jointNear(ed, 470, 300);
+    const d = ed.deformation()!;
+    const c = d.hierarchy.jointParent[tip]; // the arm's base: a branch joint
+    centre = { x: ed.posed()!.joints[2 * c], y: ed.posed()!.joints[2 * c + 1] };
+  });
+
+  it('renders on a refined mesh whose first vertices are the CDT’s', () => {
+    const d = ed.deformation()!;
+    const rig = ed.current.rig!;
+    expect(d.mesh.vertices.length).toBeGreaterThan(rig.mesh.vertices.length * 2);
+    // At rest the skinned CDT vertices are the CDT's own (up to the float32 weights' rounding).
+    const posed = ed.posed()!.vertices;
+    expect(posed.length).toBe(rig.mesh.vertices.length);
+    for (let i = 0; i < posed.length; i++) expect(Math.abs(posed[i] - rig.mesh.vertices[i])).toBeLessThan(1e-4);
+  });
+
+  it('IK: dragging the arm’s end joint brings it to the target; undo takes it back', () => {
+    ed.setTool('ik');
+    const j = ed.posed()!.joints;
+    const from = { x: j[2 * tip], y: j[2 * tip + 1] };
+    const r = Math.hypot(from.x - centre.x, from.y - centre.y);
+    const a = Math.atan2(from.y - centre.y, from.x - centre.x) + Math.PI / 6;
+    const to = { x: centre.x + r * Math.cos(a), y: centre.y + r * Math.sin(a) };
+    drag(ed, from, to);
+    expect(ed.state.name).toBe('ik.idle');
+    const edit = ed.current.pose[0] as IKCommand;
+    expect(edit.type).toBe('ik');
+    const now = ed.posed()!.joints;
+    expect(Math.hypot(now[2 * tip] - to.x, now[2 * tip + 1] - to.y)).toBeLessThan(0.5);
+    ed.undo();
+    expect(ed.current.pose).toHaveLength(0);
+    expect(ed.posed()!.joints[2 * tip]).toBeCloseTo(from.x, 9);
+  });
+
+  it('joint limits stored in the document bound what IK can do (undoable)', () => {
+    ed.setJointLimit(tip, -0.1, 0.1);
+    const bone = ed.deformation()!.hierarchy.jointBone[tip];
+    expect(ed.current.limits![2 * bone]).toBe(-0.1);
+    ed.setTool('ik');
+    const j = ed.posed()!.joints;
+    drag(ed, { x: j[2 * tip], y: j[2 * tip + 1] }, { x: centre.x, y: centre.y + 170 });
+    expect(Math.abs(ed.folded()!.angles[bone])).toBeLessThanOrEqual(0.1 + 1e-12);
+    ed.undo();
+    ed.undo();
+    expect(ed.current.limits).toBeUndefined();
+  });
+
+  it('ARAP: pins hold exactly, the dragged vertex follows the pointer, the shape is one undoable edit', () => {
+    ed.setTool('arap');
+    const v0 = ed.shown()!.deformed;
+    const left = { x: 160, y: 300 };
+    const top = { x: 300, y: 160 };
+    ed.pointerDown(left);
+    ed.pointerUp(left);
+    ed.pointerDown(top);
+    ed.pointerUp(top);
+    const pins = Array.from(ed.current.pins!);
+    expect(pins).toHaveLength(2);
+    const from = { x: 440, y: 300 };
+    drag(ed, from, { x: 430, y: 360 });
+    const edit = ed.current.pose[ed.current.pose.length - 1] as ArapCommand;
+    expect(edit.type).toBe('arap');
+    const v1 = ed.posed()!.deformed;
+    for (const p of pins) {
+      expect(v1[2 * p]).toBeCloseTo(v0[2 * p], 9);
+      expect(v1[2 * p + 1]).toBeCloseTo(v0[2 * p + 1], 9);
+    }
+    // The handle (nearest vertex to the press) moved by the drag.
+    let handle = 0;
+    for (let i = 0; i < v0.length / 2; i++) if (Math.hypot(v0[2 * i] - from.x, v0[2 * i + 1] - from.y) < Math.hypot(v0[2 * handle] - from.x, v0[2 * handle + 1] - from.y)) handle = i;
+    expect(v1[2 * handle + 1] - v0[2 * handle + 1]).toBeCloseTo(60, 6);
+    // FK after ARAP composes: the bent arm turns with its bone.
+    ed.setTool('pose');
+    const beforeTurn = ed.posed()!.deformed.slice();
+    const grab = { x: v1[2 * handle] - 30, y: v1[2 * handle + 1] - 10 };
+    expect(ed.pickAt(grab)).not.toBeNull();
+    drag(ed, grab, { x: grab.x + 20, y: grab.y - 60 });
+    expect(ed.current.pose).toHaveLength(2);
+    expect(Math.hypot(ed.posed()!.deformed[2 * handle] - beforeTurn[2 * handle], ed.posed()!.deformed[2 * handle + 1] - beforeTurn[2 * handle + 1])).toBeGreaterThan(5);
+    ed.undo();
+    ed.undo();
+    expect(Array.from(ed.posed()!.deformed)).toEqual(Array.from(v0)); // bit for bit: the same cached rest pose
+  });
+
+  it('a click selects a joint; set root re-hangs the hierarchy and clears the pose; undo brings both back', () => {
+    drag(ed, { x: 420, y: 300 }, { x: 420, y: 360 });
+    expect(ed.current.pose).toHaveLength(1);
+    const j = ed.posed()!.joints;
+    const top = jointNear(ed, 300, 150);
+    ed.pointerDown({ x: j[2 * top] + 1, y: j[2 * top + 1] + 8 });
+    ed.pointerUp({ x: j[2 * top] + 1, y: j[2 * top + 1] + 8 });
+    expect(ed.selectedJoint).toBe(top);
+    const oldRoot = ed.deformation()!.hierarchy.root;
+    ed.setRoot(top);
+    expect(ed.deformation()!.hierarchy.root).toBe(top);
+    expect(ed.current.pose).toHaveLength(0);
+    ed.undo();
+    expect(ed.deformation()!.hierarchy.root).toBe(oldRoot);
+    expect(ed.current.pose).toHaveLength(1);
+  });
+});
