@@ -1,4 +1,4 @@
-import type { ChordalAxis, Skeleton } from '../types.ts';
+import type { ChordalAxis, Skeleton, TriMesh } from '../types.ts';
 import { JointKind, jointKindNames } from '../types.ts';
 
 /** What `checkSkeleton` may also check. */
@@ -7,6 +7,8 @@ export interface CheckSkeletonOptions {
   readonly axis?: ChordalAxis;
   /** Accept cycles (a shape with holes). Default false: the skeleton must be a tree. */
   readonly allowCycles?: boolean;
+  /** The mesh the skeleton was built on: every joint with a triangle (`jointTriangles` >= 0) must then lie in it. */
+  readonly mesh?: TriMesh;
 }
 
 /**
@@ -16,8 +18,10 @@ export interface CheckSkeletonOptions {
  * one bone; joints of kind end have degree 1, branch >= 3, bend 2; the joints are connected; there is no cycle
  * (unless allowed); `bonePathStarts` is a non-decreasing cut of `bonePaths` from 0 to its length with a non-empty
  * path per bone; bones meeting at a branch or bend joint all reach it at the same axis vertex. With the axis:
- * path ids exist, consecutive path vertices are joined by an axis edge, and each branch or bend joint sits on its
- * bones' axis vertex (end joints may be moved out to the limb's tip).
+ * path ids exist, consecutive path vertices are joined by an axis edge, each bend joint sits on its bones' axis
+ * vertex, and each branch joint lies within its axis vertex's width of it (a branch joint is placed in its junction
+ * triangle, at the circumcentre rather than the axis's centroid; end joints sit in the limb's end cap). With the
+ * mesh: each joint lies in (or on the edge of) its `jointTriangles` triangle, when it names one.
  *
  * @param skeleton The skeleton to check (image pixels).
  * @param options The axis, and whether cycles are allowed.
@@ -49,6 +53,7 @@ export function checkSkeleton(skeleton: Skeleton, options: CheckSkeletonOptions 
   checkDegrees(skeleton, degree, problems);
   checkTopology(skeleton, options.allowCycles ?? false, problems);
   checkPaths(skeleton, options.axis, problems);
+  if (options.mesh) checkTriangles(skeleton, options.mesh, problems);
   return problems;
 }
 
@@ -114,7 +119,7 @@ function checkPaths(skeleton: Skeleton, axis: ChordalAxis | undefined, problems:
       if (jointKinds[joint] === JointKind.end) continue;
       if (atJoint[joint] >= 0 && atJoint[joint] !== vertex) problems.push(`bones meet joint ${joint} at different axis vertices`);
       atJoint[joint] = vertex;
-      if (axis && vertex < axisCount && (axis.vertices[2 * vertex] !== joints[2 * joint] || axis.vertices[2 * vertex + 1] !== joints[2 * joint + 1])) {
+      if (axis && vertex < axisCount && !nearVertex(axis, vertex, joints[2 * joint], joints[2 * joint + 1], jointKinds[joint])) {
         problems.push(`joint ${joint} is not at its axis vertex ${vertex}`);
       }
     }
@@ -125,6 +130,44 @@ function checkPaths(skeleton: Skeleton, axis: ChordalAxis | undefined, problems:
         problems.push(`bone ${k} path steps from ${bonePaths[i - 1]} to ${bonePaths[i]} without an axis edge`);
       }
     }
+  }
+}
+
+/** A bend joint must be exactly at its axis vertex, a branch joint within the vertex's width of it. */
+function nearVertex(axis: ChordalAxis, vertex: number, x: number, y: number, kind: number): boolean {
+  const dx = x - axis.vertices[2 * vertex];
+  const dy = y - axis.vertices[2 * vertex + 1];
+  if (kind !== JointKind.branch) return dx === 0 && dy === 0;
+  return Math.hypot(dx, dy) <= axis.vertexWidths[vertex];
+}
+
+/** Every joint that names a triangle lies in it: the three edge cross products agree in sign, up to rounding. */
+function checkTriangles(skeleton: Skeleton, mesh: TriMesh, problems: string[]): void {
+  const { vertices: v, triangles } = mesh;
+  const triangleCount = triangles.length / 3;
+  for (let j = 0; j < skeleton.jointTriangles.length; j++) {
+    const t = skeleton.jointTriangles[j];
+    if (t < 0) continue;
+    if (t >= triangleCount) {
+      problems.push(`joint ${j} names triangle ${t}, which does not exist`);
+      continue;
+    }
+    const x = skeleton.joints[2 * j];
+    const y = skeleton.joints[2 * j + 1];
+    let positive = false;
+    let negative = false;
+    for (let k = 0; k < 3; k++) {
+      const a = 2 * triangles[3 * t + k];
+      const b = 2 * triangles[3 * t + ((k + 1) % 3)];
+      const ex = v[b] - v[a];
+      const ey = v[b + 1] - v[a + 1];
+      const cross = ex * (y - v[a + 1]) - ey * (x - v[a]);
+      // Rounding of a point computed on an edge: allow a part in 1e9 of the edge's squared length.
+      const slack = 1e-9 * (ex * ex + ey * ey);
+      if (cross > slack) positive = true;
+      if (cross < -slack) negative = true;
+    }
+    if (positive && negative) problems.push(`joint ${j} is not in its triangle ${t}`);
   }
 }
 

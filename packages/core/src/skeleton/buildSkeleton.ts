@@ -7,6 +7,9 @@ import { dualSubtreeAreas } from './dualSubtreeAreas.ts';
 import { findLimbTip, type FloodScratch, type LimbTip } from './findLimbTip.ts';
 import { findBends, type BendSettings } from './findBends.ts';
 import { blobSkeleton } from './blobSkeleton.ts';
+import { placeEndJoint } from './placeEndJoint.ts';
+import { placeBranchJoint } from './placeBranchJoint.ts';
+import { chordOfVertex } from './chordOfVertex.ts';
 
 /** Options of skeleton building; every field is optional and falls back to `defaultSkeletonOptions`. */
 export interface SkeletonOptions {
@@ -23,10 +26,10 @@ export interface SkeletonOptions {
    */
   readonly minAreaRatio?: number;
   /**
-   * Move each end joint from the axis end (the midpoint of the chord where Teddy's absorption stopped, up to one
-   * limb radius inside) out to the tip of its limb: the terminal region's contour vertex farthest along the
-   * limb's direction. Default false: on the annotated drawings the axis end, inside the hand or foot, lies nearer
-   * the hand and foot joints than the outline's tip does (for a foot the tip is the toe).
+   * Put each end joint on its limb's tip (the terminal region's contour vertex farthest along the limb's
+   * direction) instead of at the centre of the limb's end cap (`placeEndJoint`). Default false: the cap's centre
+   * is where a hand or foot turns, it lies nearer the drawings' annotated hands and feet, and unlike the tip (or
+   * the axis end, where Teddy's absorption happened to stop) it does not depend on how the outline is sampled.
    */
   readonly extendEnds?: boolean;
   /** Add bend joints (kind `bend`) where a bone's axis bends strongly: elbows and knees become posable. Default true. */
@@ -59,14 +62,24 @@ export const defaultSkeletonOptions: Required<SkeletonOptions> = {
  *
  * Beyond the paper: terminal branches that are not significant are pruned first, iteratively from the leaves
  * (`pruneBranches`: the reach and area tests of `SkeletonOptions`), a branch point left with two branches then
- * joins them into one; end joints may be moved out to their limb's tip (`extendEnds`); bones whose axis bends
- * strongly are split by bend joints (`bendJoints`, `findBends`). The result is connected, and acyclic when the
- * axis is (a polygon without holes); an axis ring with nothing attached gets bend joints to break it into bones.
- * An axis of one vertex (a blob) gets one bone along the shape's principal axis (`blobSkeleton`); only the
- * axis's largest connected component is used.
+ * joins them into one; bones whose axis bends strongly are split by bend joints (`bendJoints`, `findBends`).
+ * The result is connected, and acyclic when the axis is (a polygon without holes); an axis ring with nothing
+ * attached gets bend joints to break it into bones. An axis of one vertex (a blob) gets one bone along the shape's
+ * principal axis (`blobSkeleton`); only the axis's largest connected component is used.
  *
- * Output (`Skeleton`): joints in image pixels; `jointTriangles` holds each branch and bend joint's axis triangle
- * and each end joint's terminal-region triangle; `bonePaths` lists the axis vertices each bone follows.
+ * Where joints sit, so that they move with the picture (translated, turned, scaled, resampled) rather than with
+ * the sampling of its outline: a branch joint at its junction triangle's circumcentre, moved into the triangle
+ * when outside (`placeBranchJoint`: a point of the medial axis, where the centroid would follow whichever contour
+ * vertex closes the triangle); an end joint at the centre of its limb's end cap (`placeEndJoint`: the largest disc
+ * at the limb's far end; a disc head's centre, a hand's centre), or on the limb's tip with `extendEnds`; a bend
+ * joint on its axis vertex. Where the triangulation splits one branch point of the medial axis in two (four
+ * nearly cocircular outline points: two arms leaving a torso at the same height), the two circumcentres nearly
+ * coincide and the bone between them is very short; it is kept, so that each limb still has its own junction
+ * triangle, the hinge the paper's pick region needs.
+ *
+ * Output (`Skeleton`): joints in image pixels; `jointTriangles` holds a triangle containing each joint (a branch
+ * joint's junction triangle, a bend joint's axis triangle, an end joint's cap triangle); `bonePaths` lists the
+ * axis vertices each bone follows (an end joint may lie off its path's last vertex, a branch joint off its first).
  *
  * @param axis Teddy's chordal axis after semicircle pruning (image pixels).
  * @param mesh The contour CDT the axis was built on (for limb tips and areas; may have no triangles).
@@ -170,7 +183,7 @@ function splitsOf(axis: ChordalAxis, path: readonly number[], settings: BendSett
   return [Math.max(1, Math.round(last / 3)), Math.min(last - 1, Math.max(2, Math.round((2 * last) / 3)))];
 }
 
-/** The joint of the node at `path[index]` (created on first use); end joints move out to their limb's tip. */
+/** The joint of the node at `path[index]` (created on first use), placed as `buildSkeleton` says. */
 function nodeJointOf(
   draft: Draft,
   axis: ChordalAxis,
@@ -188,6 +201,9 @@ function nodeJointOf(
   let y = axis.vertices[2 * vertex + 1];
   let triangle = axis.vertexTriangles[vertex];
   let kind: JointKind = nodeDegree >= 3 ? JointKind.branch : nodeDegree === 1 ? JointKind.end : JointKind.bend;
+  if (kind === JointKind.branch && meshInfo && triangle >= 0 && chordOfVertex(axis, meshInfo.mesh, vertex) === null) {
+    [x, y] = placeBranchJoint(meshInfo.mesh, triangle);
+  }
   if (kind === JointKind.end && meshInfo) {
     const towardEnd = index === 0 ? path.slice().reverse() : path;
     const tip: LimbTip | null = findLimbTip(axis, meshInfo.mesh, towardEnd, meshInfo.scratch);
@@ -196,7 +212,10 @@ function nodeJointOf(
       y = tip.y;
       triangle = tip.triangle;
     } else if (tip) {
-      triangle = tip.sideTriangle;
+      const cap = placeEndJoint(axis, meshInfo.mesh, towardEnd, tip, meshInfo.scratch);
+      x = cap.x;
+      y = cap.y;
+      triangle = cap.triangle;
     }
   }
   const joint = addJoint(draft, x, y, kind, triangle);

@@ -1,15 +1,9 @@
 import type { ChordalAxis, TriMesh } from '../types.ts';
 import { chordOfVertex } from './chordOfVertex.ts';
+import { floodTriangles } from './floodTriangles.ts';
 
-/** Scratch arrays sized to the mesh, reused across calls within one skeleton build. */
-export interface FloodScratch {
-  /** Per triangle: the stamp of the last flood that reached it. */
-  readonly stamp: Int32Array;
-  /** Triangle ids of the current flood. */
-  readonly stack: Int32Array;
-  /** The current stamp; bumped by each flood. */
-  mark: number;
-}
+export type { FloodScratch } from './floodTriangles.ts';
+import type { FloodScratch } from './floodTriangles.ts';
 
 /** Where a limb's outline ends: a contour vertex and a triangle holding it. */
 export interface LimbTip {
@@ -20,6 +14,11 @@ export interface LimbTip {
   readonly triangle: number;
   /** The triangle just beyond the end's chord, on the side away from the body (the terminal region's first). */
   readonly sideTriangle: number;
+  /** The limb's end direction (unit vector) that the tip is farthest along. */
+  readonly dx: number;
+  readonly dy: number;
+  /** How many triangles the terminal region has: they are `scratch.stack[0 .. regionCount)` until the next flood. */
+  readonly regionCount: number;
 }
 
 /**
@@ -35,7 +34,7 @@ export interface LimbTip {
  * @param mesh The contour CDT the axis was built on.
  * @param path Axis vertex ids of a terminal branch, ending at the end vertex.
  * @param scratch Flood arrays sized to the mesh's triangle count.
- * @example findLimbTip(axis, mesh, [4, 5, 6], scratch) // { x: 12, y: 40, triangle: 3, sideTriangle: 2 }
+ * @example findLimbTip(axis, mesh, [4, 5, 6], scratch) // { x: 12, y: 40, triangle: 3, sideTriangle: 2, dx: 0, dy: 1, regionCount: 5 }
  */
 export function findLimbTip(axis: ChordalAxis, mesh: TriMesh, path: readonly number[], scratch: FloodScratch): LimbTip | null {
   if (path.length < 2) return null;
@@ -43,7 +42,7 @@ export function findLimbTip(axis: ChordalAxis, mesh: TriMesh, path: readonly num
   if (region === null) return null;
   const { start, blocked, dx, dy } = region;
   const { vertices, triangles, neighbors } = mesh;
-  const count = blocked === -2 ? single(start, scratch) : flood(neighbors, start, blocked, scratch);
+  const count = blocked === -2 ? single(start, scratch) : floodTriangles(neighbors, start, blocked, scratch);
   const end = path[path.length - 1];
   const ex = axis.vertices[2 * end];
   const ey = axis.vertices[2 * end + 1];
@@ -62,7 +61,7 @@ export function findLimbTip(axis: ChordalAxis, mesh: TriMesh, path: readonly num
     }
   }
   if (best < 0) return null;
-  return { x: vertices[2 * best], y: vertices[2 * best + 1], triangle: bestTriangle, sideTriangle: start };
+  return { x: vertices[2 * best], y: vertices[2 * best + 1], triangle: bestTriangle, sideTriangle: start, dx, dy, regionCount: count };
 }
 
 /**
@@ -139,27 +138,6 @@ function endDirection(
     length = len(dx, dy) || 1;
   }
   return [dx / length, dy / length];
-}
-
-/** Floods the adjacency from `start` without entering `blocked`; the reached triangles fill `scratch.stack[0 .. count)`. */
-function flood(neighbors: Int32Array, start: number, blocked: number, scratch: FloodScratch): number {
-  const { stamp, stack } = scratch;
-  const mark = ++scratch.mark;
-  if (blocked >= 0) stamp[blocked] = mark;
-  stamp[start] = mark;
-  stack[0] = start;
-  let count = 1;
-  // The stack doubles as the output list: entries before `head` are done, those after wait.
-  for (let head = 0; head < count; head++) {
-    const t = stack[head];
-    for (let k = 0; k < 3; k++) {
-      const n = neighbors[3 * t + k];
-      if (n < 0 || stamp[n] === mark) continue;
-      stamp[n] = mark;
-      stack[count++] = n;
-    }
-  }
-  return count;
 }
 
 /** Length of (x, y); cheaper than Math.hypot in hot loops. */

@@ -18,6 +18,15 @@ const figure: Corners = [
   [120, 266], [100, 260], [130, 170], [130, 90], [40, 90], [40, 70], [130, 70],
 ];
 
+/** Corners on a circle arc from angle a0 to a1 (radians, y down), every about 4 px. */
+function arc(cx: number, cy: number, r: number, a0: number, a1: number): [number, number][] {
+  const n = Math.max(2, Math.round((Math.abs(a1 - a0) * r) / 4));
+  return Array.from({ length: n + 1 }, (_, i) => {
+    const a = a0 + ((a1 - a0) * i) / n;
+    return [cx + r * Math.cos(a), cy + r * Math.sin(a)] as [number, number];
+  });
+}
+
 function skeletonOf(corners: Corners, options = {}) {
   const { mesh, axis } = meshAndAxis(resampledPolygon(corners, 4));
   const skeleton = buildSkeleton(axis, mesh, options);
@@ -26,8 +35,8 @@ function skeletonOf(corners: Corners, options = {}) {
 
 describe('buildSkeleton on polygons (real CDT and axis)', () => {
   it('a straight bar is one bone from tip to tip, no bend', () => {
-    const { axis, skeleton } = skeletonOf(bar, { extendEnds: true });
-    expect(checkSkeleton(skeleton, { axis })).toEqual([]);
+    const { axis, mesh, skeleton } = skeletonOf(bar, { extendEnds: true });
+    expect(checkSkeleton(skeleton, { axis, mesh })).toEqual([]);
     expect(countKind(skeleton, JointKind.end)).toBe(2);
     expect(countKind(skeleton, JointKind.branch)).toBe(0);
     expect(countKind(skeleton, JointKind.bend)).toBe(0);
@@ -35,10 +44,24 @@ describe('buildSkeleton on polygons (real CDT and axis)', () => {
     const xs = jointsOfKind(skeleton, JointKind.end).map(([x]) => x).sort((a, b) => a - b);
     expect(xs[0]).toBeLessThanOrEqual(21);
     expect(xs[1]).toBeGreaterThanOrEqual(219);
+    // By default an end joint is its cap's centre: half the bar's width (20 px) inside each flat end, on its centre line.
     const inner = skeletonOf(bar).skeleton;
-    const innerXs = jointsOfKind(inner, JointKind.end).map(([x]) => x).sort((a, b) => a - b);
-    expect(innerXs[0]).toBeGreaterThan(22);
-    expect(innerXs[1]).toBeLessThan(218);
+    expect(worstMatch([[30, 100], [210, 100]], jointsOfKind(inner, JointKind.end))).toBeLessThanOrEqual(1);
+  });
+
+  it('puts an end joint at the centre of a round cap, whatever the spur Teddy leaves on its rim', () => {
+    // A capsule arm (radius 20) and a disc head (radius 36) on a 20 px wide neck, sampled every 4 px.
+    const capsule = arc(60, 100, 20, Math.PI / 2, (3 * Math.PI) / 2).concat(arc(220, 100, 20, -Math.PI / 2, Math.PI / 2));
+    const arm = skeletonOf(capsule);
+    expect(checkSkeleton(arm.skeleton, { axis: arm.axis, mesh: arm.mesh })).toEqual([]);
+    expect(worstMatch([[60, 100], [220, 100]], jointsOfKind(arm.skeleton, JointKind.end))).toBeLessThanOrEqual(1.5);
+    const neck = Math.asin(10 / 36);
+    const head = arc(120, 60, 36, Math.PI / 2 + neck, 2 * Math.PI + Math.PI / 2 - neck);
+    const headed = skeletonOf([...head, [130, 200], [110, 200]]);
+    expect(checkSkeleton(headed.skeleton, { axis: headed.axis, mesh: headed.mesh })).toEqual([]);
+    const ends = jointsOfKind(headed.skeleton, JointKind.end);
+    expect(ends).toHaveLength(2);
+    expect(worstMatch([[120, 60]], ends)).toBeLessThanOrEqual(2);
   });
 
   it('an L-shaped bar gets one bend joint near its corner', () => {
@@ -63,10 +86,13 @@ describe('buildSkeleton on polygons (real CDT and axis)', () => {
 
   it('a stick figure has one end per limb and head, and a tree skeleton', () => {
     const { axis, mesh, skeleton } = skeletonOf(figure);
-    expect(checkSkeleton(skeleton, { axis })).toEqual([]);
+    expect(checkSkeleton(skeleton, { axis, mesh })).toEqual([]);
     const ends = jointsOfKind(skeleton, JointKind.end);
     expect(ends).toHaveLength(5);
-    expect(worstMatch([[150, 20], [40, 80], [260, 80], [110, 263], [190, 263]], ends)).toBeLessThan(15);
+    // Head and arms end in the centre of their end caps: half their width (40 and 20 px) inside their flat ends.
+    expect(worstMatch([[150, 40], [50, 80], [250, 80]], ends)).toBeLessThanOrEqual(2);
+    // The legs' ends are slanted against the legs: their joints lie within 15 px of the outline's tips.
+    expect(worstMatch([[150, 40], [50, 80], [250, 80], [110, 263], [190, 263]], ends)).toBeLessThan(15);
     for (let j = 0; j < skeleton.jointKinds.length; j++) expect(skeleton.jointTriangles[j]).toBeLessThan(mesh.triangles.length / 3);
   });
 

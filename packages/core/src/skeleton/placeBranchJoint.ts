@@ -1,0 +1,60 @@
+import type { TriMesh } from '../types.ts';
+
+/**
+ * Where a branch joint goes in its junction triangle: the triangle's circumcentre, moved to the nearest point of
+ * the triangle when it lies outside (an obtuse triangle). Image pixels.
+ *
+ * The paper puts branch points in junction triangles and Teddy's axis uses the centroid, but the centroid follows
+ * the sampling: where limbs meet, which contour vertex closes a junction triangle changes with a shift of the
+ * samples, and the centroid moves by a third of that. The circumcentre is the centre of the triangle's empty
+ * circle (Delaunay), a vertex of the samples' Voronoi diagram: the centre of the largest disc touching the three
+ * outline points, a point of the shape's medial axis. It moves little when the closing vertex changes (the
+ * circle is nearly the same), and where the choice is a tie (four nearly cocircular points, e.g. two arms
+ * leaving a torso at the same height) both triangles have nearly the same circumcentre.
+ *
+ * @param mesh The contour CDT (`vertices` image pixels).
+ * @param t The junction triangle.
+ * @returns [x, y], inside or on triangle t.
+ * @example placeBranchJoint(mesh, 12) // [150.2, 104.9]
+ */
+export function placeBranchJoint(mesh: TriMesh, t: number): [number, number] {
+  const { vertices: v, triangles } = mesh;
+  const ax = v[2 * triangles[3 * t]];
+  const ay = v[2 * triangles[3 * t] + 1];
+  const bx = v[2 * triangles[3 * t + 1]] - ax;
+  const by = v[2 * triangles[3 * t + 1] + 1] - ay;
+  const cx = v[2 * triangles[3 * t + 2]] - ax;
+  const cy = v[2 * triangles[3 * t + 2] + 1] - ay;
+  const d = 2 * (bx * cy - by * cx);
+  if (d === 0) return [ax + (bx + cx) / 3, ay + (by + cy) / 3];
+  const b2 = bx * bx + by * by;
+  const c2 = cx * cx + cy * cy;
+  const ux = (cy * b2 - by * c2) / d;
+  const uy = (bx * c2 - cx * b2) / d;
+  const [px, py] = nearestInTriangle(ux, uy, bx, by, cx, cy);
+  return [ax + px, ay + py];
+}
+
+/** The point of triangle (0, 0), (bx, by), (cx, cy) nearest (x, y): (x, y) itself when inside. */
+function nearestInTriangle(x: number, y: number, bx: number, by: number, cx: number, cy: number): [number, number] {
+  const s1 = bx * y - by * x;
+  const s2 = (cx - bx) * (y - by) - (cy - by) * (x - bx);
+  const s3 = -cx * (y - cy) + cy * (x - cx);
+  if ((s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0)) return [x, y];
+  let best: [number, number] = [0, 0];
+  let bestDistance = Infinity;
+  for (const [px, py, qx, qy] of [[0, 0, bx, by], [bx, by, cx, cy], [cx, cy, 0, 0]]) {
+    const ex = qx - px;
+    const ey = qy - py;
+    const length2 = ex * ex + ey * ey;
+    const s = length2 > 0 ? Math.max(0, Math.min(1, ((x - px) * ex + (y - py) * ey) / length2)) : 0;
+    const nx = px + s * ex;
+    const ny = py + s * ey;
+    const distance = (nx - x) ** 2 + (ny - y) ** 2;
+    if (distance < bestDistance) {
+      bestDistance = distance;
+      best = [nx, ny];
+    }
+  }
+  return best;
+}
