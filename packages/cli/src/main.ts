@@ -3,6 +3,8 @@ import { runRig } from './commands/rig.ts';
 import { runPick } from './commands/pick.ts';
 import { runPose } from './commands/pose.ts';
 import { runBench } from './commands/bench.ts';
+import { runExport } from './commands/export.ts';
+import { runProject } from './commands/project.ts';
 import { helpText, commandHelp } from './commands/help.ts';
 import { CliError, type Output } from './output.ts';
 
@@ -11,6 +13,8 @@ const commands: Record<string, (args: string[], out: Output) => Promise<void>> =
   pick: runPick,
   pose: runPose,
   bench: runBench,
+  export: runExport,
+  project: runProject,
 };
 
 /**

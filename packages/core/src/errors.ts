@@ -17,7 +17,8 @@ export type HoneErrorCode =
   | 'NOT_A_STROKE'
   | 'TRIANGULATION_FAILED'
   | 'NO_SKELETON'
-  | 'BAD_ARGUMENT';
+  | 'BAD_ARGUMENT'
+  | 'NOT_A_PROJECT';
 
 /** A domain error: something about the user's input, with a stable `code`. */
 export class HoneError extends Error {

@@ -13,6 +13,10 @@ Usage:
       Inverse kinematics: the limb end nearest X,Y dragged to TX,TY.
   hone pose <picture> --drag X,Y:TX,TY [--pin X,Y ...] -o out.png [--mesh-out mesh.json]
       ARAP: the point at X,Y dragged to TX,TY, the pins held (default pin: the root joint).
+  hone export <picture|project.hone.json> --format gif|apng|png-sequence|spritesheet|gltf -o OUT [--motion wave|walk|jump|sway] [--fps N] [--duration S] [--size WxH] [--background #rrggbb|transparent] [--deformation auto|smooth|rigid]
+      Animate the character (a motion preset, default wave, or the project's animation) and write it; -o walk.png with spritesheet also writes walk.json, png-sequence writes OUT-0001.png...; Ctrl+C cancels.
+  hone project <picture> -o char.hone.json [--motion wave|walk|jump|sway] [--detail D] [--no-bends]
+      Make a project file (picture, settings, animation) that export and the editor open.
   hone bench <pictures...> [--runs N]
       Median milliseconds per pipeline stage and the sizes built, as JSON.
 
@@ -23,7 +27,7 @@ Errors print one line "hone <command>: <file>: <problem> [CODE]" and exit with s
 
 /** Per-command help, shown by `hone <command> --help`: its usage lines and their indented descriptions. */
 export const commandHelp: Record<string, string> = Object.fromEntries(
-  ['rig', 'pick', 'pose', 'bench'].map((name) => {
+  ['rig', 'pick', 'pose', 'export', 'project', 'bench'].map((name) => {
     const lines: string[] = [];
     let inside = false;
     for (const line of helpText.split('\n')) {

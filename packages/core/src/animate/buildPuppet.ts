@@ -1,0 +1,54 @@
+import type { Skeleton, TriMesh } from '../types.ts';
+import { buildBoneHierarchy, type BoneHierarchy } from '../hierarchy/buildBoneHierarchy.ts';
+import { refineMesh, type RefineOptions } from '../refine/refineMesh.ts';
+import { computeSkinWeights, type SkinWeights } from '../skin/computeSkinWeights.ts';
+import { rigidSkinWeights } from './rigidSkinWeights.ts';
+
+/** Everything needed to pose a character by bone angles: the mesh that deforms and its skinning. */
+export interface Puppet {
+  readonly skeleton: Skeleton;
+  readonly hierarchy: BoneHierarchy;
+  /** The mesh that deforms, rest positions in image pixels: the refined deformation mesh, or the contour CDT. */
+  readonly mesh: TriMesh;
+  /** 4 (transform, weight) slots per mesh vertex; transform id `boneCount` is the root's (see `poseSkeleton`). */
+  readonly weights: SkinWeights;
+  /**
+   * `smooth`: refined mesh with smooth weights (`refineMesh` + `computeSkinWeights`); `rigid`: the contour
+   * CDT, each vertex wholly on the bone whose pick region holds it (the paper's FK, a hinge stretches).
+   */
+  readonly deformation: 'smooth' | 'rigid';
+}
+
+/** Options of {@link buildPuppet}. */
+export interface PuppetOptions {
+  /** `smooth` (default) or `rigid`; smooth falls back to rigid when refining or skinning fails. */
+  readonly deformation?: 'smooth' | 'rigid';
+  /** Density of the refined mesh (see `RefineOptions.density`). */
+  readonly density?: RefineOptions['density'];
+  /** Root joint of the hierarchy (default: the most central branch point). */
+  readonly root?: number;
+}
+
+/**
+ * Makes a posable puppet from a rig's CDT and skeleton: the adapter between the animation model (bone
+ * angles) and whichever deformation is available.
+ * @param rig The contour CDT (`mesh`, image pixels) and the skeleton built on it (e.g. a `Rig`).
+ * @param options Deformation kind, mesh density, root joint.
+ * @returns The puppet; `deformation` says which deformation it got.
+ * @throws HoneError `NO_SKELETON` or `BAD_ARGUMENT` from `buildBoneHierarchy` (an empty or cyclic skeleton).
+ * @example const puppet = buildPuppet(rig); posePuppet(puppet, sampleAnimation(animation, 0.5))
+ */
+export function buildPuppet(rig: { readonly mesh: TriMesh; readonly skeleton: Skeleton }, options: PuppetOptions = {}): Puppet {
+  const hierarchy = buildBoneHierarchy(rig.skeleton, options.root);
+  if ((options.deformation ?? 'smooth') === 'smooth') {
+    try {
+      const mesh = refineMesh(rig.mesh, options.density === undefined ? {} : { density: options.density });
+      const weights = computeSkinWeights(mesh, rig.mesh, rig.skeleton, hierarchy);
+      return { skeleton: rig.skeleton, hierarchy, mesh, weights, deformation: 'smooth' };
+    } catch {
+      // A shape the refiner cannot mesh still animates: the paper's rigid parts on the CDT.
+    }
+  }
+  const weights = rigidSkinWeights(rig.mesh, rig.skeleton, hierarchy);
+  return { skeleton: rig.skeleton, hierarchy, mesh: rig.mesh, weights, deformation: 'rigid' };
+}

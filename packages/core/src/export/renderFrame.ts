@@ -1,0 +1,166 @@
+import type { Picture } from '../types.ts';
+import { HoneError } from '../errors.ts';
+import { renderMesh } from '../render/renderMesh.ts';
+import { skirtMesh } from '../render/skirtMesh.ts';
+import type { FrameLayout } from './fitLayout.ts';
+
+/** An opaque background colour `[r, g, b]` (0–255), or transparent. */
+export type Background = 'transparent' | readonly [number, number, number];
+
+/** Options of {@link renderFrame}. */
+export interface FrameOptions {
+  /** Default `transparent`. */
+  readonly background?: Background;
+  /** Samples per output pixel along each axis (1–4, default 2): edges get `supersample² + 1` levels of coverage. */
+  readonly supersample?: number;
+}
+
+/** Band drawn outside the mesh's boundary, image pixels: the CDT runs through boundary pixel centres. */
+const SKIRT_MARGIN = 2;
+/** A triangle with a vertex this far (image px) from its reference place belongs to the moving layer. */
+const MOVED = 0.5;
+
+/**
+ * Renders one frame of a posed character: antialiased, premultiplied-alpha correct, at any size.
+ *
+ * The mesh (with a 2 px skirt, as `posePicture` does) is texture-mapped by `renderMesh` at `supersample`×
+ * the output resolution, in two layers (triangles near their reference place, then those that moved off it,
+ * so a moving limb goes over the body; each layer first-wins so overlaps never blend twice). The layers are
+ * composited source-over, box-filtered down in PREMULTIPLIED alpha (a transparent sample adds no colour, so
+ * edges do not darken or fringe), then laid over the background.
+ * @param texture The character's texture, straight RGBA (e.g. `cutoutTexture`); rest positions are its pixels.
+ * @param rest Rest vertex positions `[x0, y0, ...]`, texture pixels (origin top-left, y down).
+ * @param posed Posed positions, same layout, image pixels (mapped to output pixels by `layout`).
+ * @param triangles 3 vertex ids per triangle.
+ * @param layout Output size and the image → output map (`fitLayout`).
+ * @param options Background and supersampling.
+ * @param reference Positions that count as "not moved" (default `rest`; pass the rest mesh under the
+ *   figure's own transform so a limb is layered by how it moves relative to the body).
+ * @returns A new `layout.width × layout.height` straight RGBA picture.
+ * @throws HoneError `BAD_ARGUMENT` for mismatched arrays or a supersample outside 1–4.
+ * @example renderFrame(texture, puppet.mesh.vertices, posed.vertices, puppet.mesh.triangles, layout, { background: [255, 255, 255] })
+ */
+export function renderFrame(
+  texture: Picture,
+  rest: Float64Array,
+  posed: Float64Array,
+  triangles: Uint32Array,
+  layout: FrameLayout,
+  options: FrameOptions = {},
+  reference: Float64Array = rest,
+): Picture {
+  const ss = options.supersample ?? 2;
+  if (!(Number.isInteger(ss) && ss >= 1 && ss <= 4)) throw new HoneError('BAD_ARGUMENT', `supersample ${ss} is not 1, 2, 3 or 4`);
+  if (posed.length !== rest.length || reference.length !== rest.length) throw new HoneError('BAD_ARGUMENT', 'rest, posed and reference differ in length');
+  const mesh = skirtMesh(rest, posed, triangles, SKIRT_MARGIN);
+  const width = layout.width * ss;
+  const height = layout.height * ss;
+  // Output sample centres sit at (i + 0.5) / ss − 0.5 output pixels: shift by that so the box filter is centred.
+  const k = layout.scale * ss;
+  const shift = (ss - 1) / 2;
+  const placed = new Float64Array(mesh.deformed.length);
+  for (let i = 0; i < placed.length; i += 2) {
+    placed[i] = mesh.deformed[i] * k + layout.offsetX * ss + shift;
+    placed[i + 1] = mesh.deformed[i + 1] * k + layout.offsetY * ss + shift;
+  }
+  const moved = movedTriangles(reference, posed, triangles);
+  const below = new Uint8Array(width * height * 4);
+  const above = new Uint8Array(width * height * 4);
+  renderMesh(texture, mesh.rest, placed, layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 0), { width, height, data: below }, new Uint8Array(width * height));
+  renderMesh(texture, mesh.rest, placed, layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 1), { width, height, data: above }, new Uint8Array(width * height));
+  // Only output pixels under the mesh's box can hold the character: the rest is background.
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  for (let i = 0; i < placed.length; i += 2) {
+    minX = Math.min(minX, placed[i]);
+    maxX = Math.max(maxX, placed[i]);
+    minY = Math.min(minY, placed[i + 1]);
+    maxY = Math.max(maxY, placed[i + 1]);
+  }
+  const box = [
+    clampInt(Math.floor(minX / ss) - 1, layout.width),
+    clampInt(Math.floor(minY / ss) - 1, layout.height),
+    clampInt(Math.ceil(maxX / ss) + 1, layout.width),
+    clampInt(Math.ceil(maxY / ss) + 1, layout.height),
+  ] as const;
+  return downsample(below, above, layout.width, layout.height, ss, options.background ?? 'transparent', box);
+}
+
+function movedTriangles(reference: Float64Array, posed: Float64Array, triangles: Uint32Array): Uint8Array {
+  const moved = new Uint8Array(triangles.length / 3);
+  for (let t = 0; t < moved.length; t++) {
+    for (let c = 0; c < 3; c++) {
+      const v = triangles[3 * t + c];
+      if (Math.abs(posed[2 * v] - reference[2 * v]) + Math.abs(posed[2 * v + 1] - reference[2 * v + 1]) > MOVED) moved[t] = 1;
+    }
+  }
+  return moved;
+}
+
+/** One layer's triangles in priority order: mesh triangles first, then their skirts. */
+function layerTriangles(triangles: Uint32Array, owners: Uint32Array, moved: Uint8Array, meshTriangles: number, want: number): Uint32Array {
+  const out: number[] = [];
+  for (const skirt of [0, 1]) {
+    for (let t = 0; t < owners.length; t++) {
+      if (moved[owners[t]] !== want || Number(t >= meshTriangles) !== skirt) continue;
+      out.push(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
+    }
+  }
+  return Uint32Array.from(out);
+}
+
+/** `above` over `below` per sample, box-filtered ss × ss in premultiplied alpha, over the background. */
+function downsample(
+  below: Uint8Array,
+  above: Uint8Array,
+  width: number,
+  height: number,
+  ss: number,
+  background: Background,
+  box: readonly [number, number, number, number],
+): Picture {
+  const out = new Uint8Array(width * height * 4);
+  const sw = width * ss;
+  const n = ss * ss;
+  const opaque = background !== 'transparent';
+  const [br, bg, bb] = opaque ? background : [0, 0, 0];
+  if (opaque) new Uint32Array(out.buffer).fill(((255 << 24) | (bb << 16) | (bg << 8) | br) >>> 0); // little-endian RGBA
+  // Sums in 0..255² units: colour·α of the top plus the bottom's colour·α·(1 − α_top) (premultiplied source-over).
+  for (let y = box[1]; y < box[3]; y++) {
+    for (let x = box[0]; x < box[2]; x++) {
+      let a = 0, r = 0, g = 0, b = 0;
+      for (let dy = 0; dy < ss; dy++) {
+        let o = 4 * ((y * ss + dy) * sw + x * ss);
+        for (let dx = 0; dx < ss; dx++, o += 4) {
+          const at = above[o + 3];
+          const ab = below[o + 3];
+          if (at === 0 && ab === 0) continue;
+          const wb = ab * (255 - at) * INV255;
+          a += at + wb;
+          r += above[o] * at + below[o] * wb;
+          g += above[o + 1] * at + below[o + 1] * wb;
+          b += above[o + 2] * at + below[o + 2] * wb;
+        }
+      }
+      const o = 4 * (y * width + x);
+      if (opaque) {
+        const keep = 1 - a / (255 * n);
+        out[o] = (r / (255 * n) + br * keep + 0.5) | 0;
+        out[o + 1] = (g / (255 * n) + bg * keep + 0.5) | 0;
+        out[o + 2] = (b / (255 * n) + bb * keep + 0.5) | 0;
+        out[o + 3] = 255;
+      } else if (a > 0) {
+        out[o] = (r / a + 0.5) | 0;
+        out[o + 1] = (g / a + 0.5) | 0;
+        out[o + 2] = (b / a + 0.5) | 0;
+        out[o + 3] = (a / n + 0.5) | 0;
+      }
+    }
+  }
+  return { width, height, data: out };
+}
+
+const INV255 = 1 / 255;
+
+function clampInt(value: number, size: number): number {
+  return Math.max(0, Math.min(size, value));
+}
