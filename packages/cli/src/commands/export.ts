@@ -1,22 +1,29 @@
 import { rm } from 'node:fs/promises';
 import { basename, dirname, extname, join } from 'node:path';
-import { buildRig, isHoneError, type Picture, type Rig } from '@hone/core';
-// Until packages/core/src/index.ts re-exports them, the animation and export API is imported from its files.
-import type { Animation } from '../../../core/src/animate/Animation.ts';
-import { createMotion, motionNames, type MotionName } from '../../../core/src/animate/createMotion.ts';
-import { buildBoneHierarchy } from '../../../core/src/hierarchy/buildBoneHierarchy.ts';
-import { chooseDeformation } from '../../../core/src/export/chooseDeformation.ts';
-import { cutoutTexture } from '../../../core/src/export/cutoutTexture.ts';
-import { fitLayout } from '../../../core/src/export/fitLayout.ts';
-import { renderFrame, type Background } from '../../../core/src/export/renderFrame.ts';
-import { encodeGif } from '../../../core/src/export/encodeGif.ts';
-import { encodeApng } from '../../../core/src/export/encodeApng.ts';
-import { encodePng } from '../../../core/src/export/encodePng.ts';
-import { encodePngSequence } from '../../../core/src/export/encodePngSequence.ts';
-import { encodeSpriteSheet } from '../../../core/src/export/encodeSpriteSheet.ts';
-import { encodeGlb } from '../../../core/src/export/encodeGlb.ts';
-import { parseProject } from '../../../core/src/project/parseProject.ts';
-import { projectPicture } from '../../../core/src/project/projectPicture.ts';
+import {
+  buildRig,
+  isHoneError,
+  type Picture,
+  type Rig,
+  type Animation,
+  createMotion,
+  motionNames,
+  type MotionName,
+  buildBoneHierarchy,
+  chooseDeformation,
+  cutoutTexture,
+  fitLayout,
+  renderFrame,
+  type Background,
+  encodeGif,
+  encodeApng,
+  encodePng,
+  encodePngSequence,
+  encodeSpriteSheet,
+  encodeGlb,
+  parseProject,
+  projectPicture,
+} from '@hone/core';
 import { parseFlags, parseNumber } from '../args.ts';
 import { readBytes, decodePicture } from '../io/readPicture.ts';
 import { writeFileAtomic } from '../io/writeFileAtomic.ts';

@@ -1,10 +1,14 @@
-import { buildRig } from '@hone/core';
-import { createMotion, motionNames, type MotionName } from '../../../core/src/animate/createMotion.ts';
-import { buildBoneHierarchy } from '../../../core/src/hierarchy/buildBoneHierarchy.ts';
-import { createProject } from '../../../core/src/project/createProject.ts';
-import { serializeProject } from '../../../core/src/project/serializeProject.ts';
+import {
+  buildRig,
+  createMotion,
+  motionNames,
+  type MotionName,
+  buildBoneHierarchy,
+  createProject,
+  serializeProject,
+  encodePng,
+} from '@hone/core';
 import { parseFlags } from '../args.ts';
-import { encodePng } from '../../../core/src/export/encodePng.ts';
 import { decodePicture, readBytes } from '../io/readPicture.ts';
 import { writeFileAtomic } from '../io/writeFileAtomic.ts';
 import { CliError, aboutFile, type Output } from '../output.ts';
