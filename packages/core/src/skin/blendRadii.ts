@@ -13,17 +13,19 @@ export interface BlendRadii {
  * The blend radii of every bone's part (its label and its descendants' labels) about its head joint.
  *
  * ρ0 = the largest distance from the head to a vertex of the part joined by a mesh edge to a vertex outside
- * it (at least one mesh spacing, so the blend is never a step); ρ1 = ratio · ρ0. ρ1 is NOT shortened for a part
- * that ends before it (that folds triangles): such a part turns by less than its bone at its far end.
+ * it (at least one mesh spacing), so every point within ρ0 of the border stays put; ρ1 = max(ratio · ρ0,
+ * ρ0 + minBand): the ramp is never steeper than `minBand` allows (a few mesh spacings, so that the linear
+ * triangles follow the smooth twist of the angle blend).
  * @param mesh The deformation mesh (image pixels).
  * @param labels Per mesh vertex, its bone label or -1 (the root's own part).
  * @param joints Rest joints `[x0, y0, ...]`, image pixels.
  * @param hierarchy The bone hierarchy.
  * @param ratio ρ1 / ρ0 (> 1).
+ * @param minBand Least ρ1 − ρ0, pixels.
  * @returns ρ0 and ρ1 per bone.
- * @example blendRadii(mesh, labels, rig.skeleton.joints, h, 3.5).inner[k]
+ * @example blendRadii(mesh, labels, rig.skeleton.joints, h, 2, 24).inner[k]
  */
-export function blendRadii(mesh: TriMesh, labels: Int32Array, joints: Float64Array, hierarchy: BoneHierarchy, ratio: number): BlendRadii {
+export function blendRadii(mesh: TriMesh, labels: Int32Array, joints: Float64Array, hierarchy: BoneHierarchy, ratio: number, minBand = 0): BlendRadii {
   const { vertices, triangles } = mesh;
   const boneCount = hierarchy.boneHead.length;
   const inner = new Float64Array(boneCount);
@@ -41,7 +43,7 @@ export function blendRadii(mesh: TriMesh, labels: Int32Array, joints: Float64Arr
   const outer = new Float64Array(boneCount);
   for (let b = 0; b < boneCount; b++) {
     inner[b] = Math.max(inner[b], spacing);
-    outer[b] = ratio * inner[b];
+    outer[b] = Math.max(ratio * inner[b], inner[b] + minBand);
   }
   return { inner, outer };
 }

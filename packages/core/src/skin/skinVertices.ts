@@ -3,10 +3,15 @@ import { HoneError } from '../errors.ts';
 import type { SkinWeights } from './computeSkinWeights.ts';
 
 /**
- * Linear blend skinning: each vertex moved by the weighted blend of its bones' affine transforms.
+ * Skinning: each vertex moved by the blend of its bones' transforms, by angle when the weights carry pivots.
  *
- * Blends the 6 transform numbers first (Σ wᵢ·Tᵢ) and applies the blend once: the same result as blending
- * the transformed points, with fewer operations. Allocates nothing when `out` is given.
+ * - `weights.pivots` present (`computeSkinWeights`): slots are a chain (base, then child bones), slot i's
+ *   share s_i = Σ_{j ≥ i} w_j, and p ↦ T_base ∘ R(c_1, s_1 Δ_1) ∘ R(c_2, s_2 Δ_2) … (p), where c_i is slot
+ *   i's rest pivot and Δ_i = angle(T_i) − angle(T_{i−1}) wrapped to (−π, π] (so a bone turned by more than
+ *   half a turn relative to its parent blends the short way). Each vertex moves rigidly: nothing shrinks.
+ *   A vertex with w_0 = 1 (most of them) costs one affine map.
+ * - Otherwise, linear blend skinning: the 6 transform numbers are blended first (Σ wᵢ·Tᵢ) and applied once.
+ * Allocates only a per-transform scratch of angles (angle mode) when `out` is given.
  * @param rest Rest positions `[x0, y0, ...]`, image pixels (origin top-left, y down).
  * @param weights From `computeSkinWeights` for the same vertices (4 slots per vertex).
  * @param transforms Per bone, 6 numbers in canvas `setTransform` layout (from `poseSkeleton`).
@@ -23,6 +28,7 @@ export function skinVertices(rest: Float64Array, weights: SkinWeights, transform
   }
   const result = out ?? new Float64Array(rest.length);
   if (result.length !== rest.length || result === rest) throw new HoneError('BAD_ARGUMENT', 'out must be a separate array of the rest length');
+  if (weights.pivots) return skinByAngle(rest, weights, weights.pivots, transforms, result);
   const t = transforms;
   for (let v = 0, s = 0; v < vertexCount; v++, s += 4) {
     const b0 = 6 * bones[s];
@@ -43,6 +49,43 @@ export function skinVertices(rest: Float64Array, weights: SkinWeights, transform
     const y = rest[2 * v + 1];
     result[2 * v] = a * x + c * y + e;
     result[2 * v + 1] = b * x + d * y + f;
+  }
+  return result;
+}
+
+/** The angle-blend mode of {@link skinVertices}. */
+function skinByAngle(rest: Float64Array, weights: SkinWeights, pivots: Float64Array, t: BoneTransforms, result: Float64Array): Float64Array {
+  const { bones, weights: w } = weights;
+  const transformCount = t.length / 6;
+  if (pivots.length !== 2 * transformCount) throw new HoneError('BAD_ARGUMENT', `skin weights have ${pivots.length / 2} pivots for ${transformCount} transforms`);
+  const angle = new Float64Array(transformCount);
+  for (let k = 0; k < transformCount; k++) angle[k] = Math.atan2(t[6 * k + 1], t[6 * k]);
+  const vertexCount = rest.length >> 1;
+  for (let v = 0, s = 0; v < vertexCount; v++, s += 4) {
+    let x = rest[2 * v];
+    let y = rest[2 * v + 1];
+    const w0 = w[s];
+    if (w0 !== 1) {
+      // Innermost level first: turn about each level's pivot by its share of its turn.
+      let share = 0;
+      for (let i = 3; i >= 1; i--) {
+        share += w[s + i];
+        if (share === 0) continue;
+        const k = bones[s + i];
+        let delta = angle[k] - angle[bones[s + i - 1]];
+        if (delta > Math.PI) delta -= 2 * Math.PI;
+        else if (delta <= -Math.PI) delta += 2 * Math.PI;
+        const cos = Math.cos(share * delta);
+        const sin = Math.sin(share * delta);
+        const dx = x - pivots[2 * k];
+        const dy = y - pivots[2 * k + 1];
+        x = pivots[2 * k] + cos * dx - sin * dy;
+        y = pivots[2 * k + 1] + sin * dx + cos * dy;
+      }
+    }
+    const b = 6 * bones[s];
+    result[2 * v] = t[b] * x + t[b + 2] * y + t[b + 4];
+    result[2 * v + 1] = t[b + 1] * x + t[b + 3] * y + t[b + 5];
   }
   return result;
 }
