@@ -1,7 +1,11 @@
 import { pickPart } from '../../../core/src/pick/pickPart.ts';
 import type { PickedPart } from '../../../core/src/types.ts';
 import { execute, emptyDoc, redo, resetPoseCommand, setLimitCommand, setRootCommand, togglePinCommand, undo } from '../model/document.ts';
-import { foldPose, posePoints, type FoldedPose, type PosedPoints } from '../model/posePoints.ts';
+import { foldPose, posePoints, restPose, type FoldedPose, type PosedPoints } from '../model/posePoints.ts';
+import { sampleAnimation } from '../../../core/src/animate/sampleAnimation.ts';
+import { createMotion, type MotionName } from '../../../core/src/animate/createMotion.ts';
+import type { Animation, Easing } from '../../../core/src/animate/Animation.ts';
+import { deleteKeys, emptyAnimation, lastTime, hasAnyKey, hasKey, setEasing, setKeys, snapTime, type KeySelection } from '../model/keys.ts';
 import { deformationOf, type Deformation, type DeformMode } from '../model/deformation.ts';
 import { triangleAt } from '../model/barycentric.ts';
 import type { Command, Doc, PictureInfo, PoseEdit, RigData, Snapshot } from '../model/types.ts';
@@ -49,8 +53,14 @@ export class Editor {
   busy = 0;
   /** A message for the status line (what just happened). */
   notice = '';
+  /** The timeline's current time, seconds. */
+  time = 0;
+  /** True while the timeline plays (the page advances `time`). */
+  playing = false;
+  /** The key selected on the timeline, or null. */
+  selectedKey: KeySelection | null = null;
   private listeners = new Set<() => void>();
-  private foldCache: { snapshot: Snapshot; mode: DeformMode; deformation: Deformation; pose: FoldedPose; points: PosedPoints } | null = null;
+  private foldCache: { snapshot: Snapshot; mode: DeformMode; time: number; deformation: Deformation; pose: FoldedPose; points: PosedPoints } | null = null;
   private failedRig: RigData | null = null;
   /** Each rig request takes a ticket; only the newest ticket's answer is used (stale results are ignored). */
   private ticket = 0;
@@ -103,13 +113,122 @@ export class Editor {
     const s = this.doc.current;
     if (!s.rig) return null;
     const c = this.foldCache;
-    if (c && c.snapshot === s && c.mode === this.deformMode) return c.points;
+    const time = hasAnyKey(s.animation) ? this.time : 0;
+    if (c && c.snapshot === s && c.mode === this.deformMode && c.time === time) return c.points;
     const d = this.deformation();
     if (!d) return null;
     const weights = this.weights(d);
-    const pose = foldPose(s.rig, d, weights, s.pose);
-    this.foldCache = { snapshot: s, mode: this.deformMode, deformation: d, pose, points: posePoints(s.rig, d, weights, pose) };
+    const pose = foldPose(s.rig, d, weights, s.pose, this.animationPose(d, time));
+    this.foldCache = { snapshot: s, mode: this.deformMode, time, deformation: d, pose, points: posePoints(s.rig, d, weights, pose) };
     return this.foldCache.points;
+  }
+
+  /** What the pose edits apply to: the animation's pose at `time` when it has keys, else the rest pose. */
+  animationPose(d: Deformation, time = this.time): FoldedPose {
+    const a = this.doc.current.animation;
+    if (!hasAnyKey(a) || a.boneCount !== d.hierarchy.boneHead.length) return restPose(d);
+    const sampled = sampleAnimation(a, time);
+    return { angles: sampled.angles, root: a.figure.length > 0 ? sampled.root : undefined, rest: d.mesh.vertices };
+  }
+
+  /** Points of a pose given as angles and a figure affine (the onion skin's keyed poses). */
+  pointsOf(pose: { angles: Float64Array; root?: Float64Array }): PosedPoints | null {
+    const rig = this.doc.current.rig;
+    const d = this.deformation();
+    if (!rig || !d || pose.angles.length !== d.hierarchy.boneHead.length) return null;
+    return posePoints(rig, d, this.weights(d), { angles: pose.angles, root: pose.root, rest: d.mesh.vertices });
+  }
+
+  // ---- timeline ----------------------------------------------------------------------------
+
+  /** Moves the timeline to `time` seconds (clamped to the animation's length). */
+  setTime(time: number): void {
+    const a = this.doc.current.animation;
+    const t = Math.max(0, Math.min(a ? lastTime(a) : 0, time));
+    if (t === this.time) return;
+    this.time = t;
+    this.changed();
+  }
+
+  setPlaying(playing: boolean): void {
+    if (playing === this.playing) return;
+    if (playing && /\.(rotating|drawing|dragging)$/.test(this.state.name)) this.cancel();
+    this.playing = playing;
+    this.changed();
+  }
+
+  selectKey(selection: KeySelection | null): void {
+    this.selectedKey = selection;
+    this.changed();
+  }
+
+  /** Commits a new animation (and pose edits) as one undoable step. */
+  private changeAnimation(label: string, after: Animation | undefined, poseAfter: readonly PoseEdit[] = this.doc.current.pose): void {
+    const s = this.doc.current;
+    this.commit({ type: 'animation', label, before: s.animation, after, poseBefore: s.pose, poseAfter });
+  }
+
+  /** Keys the shown pose at the current time (snapped to a frame): the unkeyed pose edits become keys. */
+  setKey(): void {
+    const s = this.doc.current;
+    const d = this.deformation();
+    const pose = this.folded();
+    if (!s.rig || !d || !pose) return;
+    const boneCount = d.hierarchy.boneHead.length;
+    let a = s.animation && s.animation.boneCount === boneCount ? s.animation : undefined;
+    if (!a) a = emptyAnimation(boneCount, figurePivotOf(s.rig));
+    const time = snapTime(a, this.time);
+    this.time = time;
+    this.selectedKey = { time, bone: null };
+    this.notice = `key set at ${time.toFixed(2)} s`;
+    this.changeAnimation('set key', setKeys(a, time, pose.angles, pose.root), []);
+  }
+
+  /** Deletes the selected key(s), or those at the current time when none is selected. */
+  deleteKey(): void {
+    const a = this.doc.current.animation;
+    const sel = this.selectedKey ?? (a ? { time: snapTime(a, this.time), bone: null } : null);
+    if (!a || !sel || !hasKey(a, sel)) return;
+    this.selectedKey = null;
+    this.notice = `key deleted at ${sel.time.toFixed(2)} s`;
+    this.changeAnimation('delete key', deleteKeys(a, sel));
+  }
+
+  /** Sets the easing of the selected key(s). */
+  setKeyEasing(easing: Easing): void {
+    const a = this.doc.current.animation;
+    const sel = this.selectedKey;
+    if (!a || !sel || !hasKey(a, sel)) return;
+    this.changeAnimation('easing', setEasing(a, sel, easing));
+  }
+
+  /** Sets frame rate, duration and looping (undoable); makes an empty animation when there is none yet. */
+  setTiming(timing: { fps?: number; duration?: number; loop?: boolean }): void {
+    const s = this.doc.current;
+    const d = this.deformation();
+    if (!s.rig || !d) return;
+    const a = s.animation ?? emptyAnimation(d.hierarchy.boneHead.length, figurePivotOf(s.rig));
+    const fps = timing.fps !== undefined && timing.fps > 0 && timing.fps <= 120 ? timing.fps : a.fps;
+    const duration = timing.duration !== undefined && timing.duration > 0 && timing.duration <= 600 ? timing.duration : a.duration;
+    const loop = timing.loop ?? a.loop;
+    if (s.animation && fps === a.fps && duration === a.duration && loop === a.loop) return;
+    this.time = Math.min(this.time, lastTime({ fps, duration, loop }));
+    this.changeAnimation('timing', { ...a, fps, duration, loop });
+  }
+
+  /** Applies a motion preset to the character (replaces the animation; undoable); returns what it says. */
+  applyMotion(name: MotionName): string {
+    const s = this.doc.current;
+    const d = this.deformation();
+    if (!s.rig || !d) return '';
+    const fps = s.animation?.fps ?? 24;
+    const motion = createMotion(name, s.rig.skeleton, d.hierarchy, { fps });
+    const notes = motion.substituted.map((x) => `${x.role}: ${x.instead}`);
+    this.notice = `${name} applied${notes.length ? ` — ${notes.join('; ')}` : ''}`;
+    this.time = 0;
+    this.selectedKey = null;
+    this.changeAnimation(`${name} preset`, motion.animation, []);
+    return this.notice;
   }
 
   /** What is shown: the committed pose plus the rotation or IK/ARAP edit being dragged. */
@@ -144,6 +263,8 @@ export class Editor {
     // ---- input ------------------------------------------------------------------------------
 
   pointerDown(p: ImagePoint): void {
+    this.notice = '';
+    if (this.playing) this.setPlaying(false);
     this.state = this.state.pointerDown?.(this.context, p) ?? this.state;
     this.changed();
   }
@@ -236,10 +357,13 @@ export class Editor {
 
   // ---- pipeline ---------------------------------------------------------------------------
 
-  /** Opens a picture already registered with the pipeline under `picture.id`. */
-  openPicture(picture: PictureInfo): Promise<boolean> {
-    const detail = this.doc.current.detail;
-    return this.replaceRig(`opened ${picture.name}`, picture, detail, this.pipeline.rigForPicture(picture.id, detail));
+  /**
+   * Opens a picture already registered with the pipeline under `picture.id`; `restore` (from a project) gives
+   * the detail, root, animation and pose to open it with.
+   */
+  openPicture(picture: PictureInfo, restore?: Restore): Promise<boolean> {
+    const detail = restore?.detail ?? this.doc.current.detail;
+    return this.replaceRig(`opened ${picture.name}`, picture, detail, this.pipeline.rigForPicture(picture.id, detail), restore);
   }
 
   /** Builds a rig from a drawn outline and makes it the document. */
@@ -266,7 +390,7 @@ export class Editor {
     this.changed();
   }
 
-  private async replaceRig(label: string, picture: PictureInfo, detail: number, request: Promise<RigData>): Promise<boolean> {
+  private async replaceRig(label: string, picture: PictureInfo, detail: number, request: Promise<RigData>, restore?: Restore): Promise<boolean> {
     const ticket = ++this.ticket;
     this.busy++;
     this.changed();
@@ -278,7 +402,10 @@ export class Editor {
       this.notice = label;
       this.hover = null;
       this.selectedJoint = null;
-      this.commit({ type: 'replace', label, before, after: { picture, rig, pose: [], detail } });
+      this.selectedKey = null;
+      this.playing = false;
+      this.commit({ type: 'replace', label, before, after: restoredSnapshot(picture, rig, detail, restore, (note) => (this.notice = note)) });
+      if (!restore) this.time = 0;
       return true;
     } catch (e) {
       if (ticket !== this.ticket) return false;
@@ -363,6 +490,41 @@ export class Editor {
     if (triangleAt(rig.mesh, points.vertices, p.x, p.y) < 0) return null;
     return pickPart({ ...rig.skeleton, joints: points.joints }, { ...rig.mesh, vertices: points.vertices }, p.x, p.y);
   }
+}
+
+/** What a project brings back besides its picture. */
+export interface Restore {
+  readonly detail: number;
+  readonly rootJoint?: number;
+  readonly animation?: Animation;
+  /** The still pose (local angle per bone and the figure's affine), or with `relative` unkeyed changes over the animation. */
+  readonly pose?: { angles: Float64Array; root?: Float64Array; relative?: boolean };
+}
+
+/** The snapshot of a freshly built rig, with a project's root, animation and pose when they fit its skeleton. */
+function restoredSnapshot(picture: PictureInfo, rig: RigData, detail: number, restore: Restore | undefined, note: (s: string) => void): Snapshot {
+  const base: Snapshot = { picture, rig, pose: [], detail };
+  if (!restore) return base;
+  const boneCount = rig.skeleton.bones.length >> 1;
+  const joints = rig.skeleton.jointKinds.length;
+  const rootJoint = restore.rootJoint !== undefined && restore.rootJoint < joints ? restore.rootJoint : undefined;
+  const fits = (n: number) => n === boneCount;
+  const animation = restore.animation && fits(restore.animation.boneCount) ? restore.animation : undefined;
+  const pose: PoseEdit[] = restore.pose && fits(restore.pose.angles.length) ? [{ type: 'setPose', ...restore.pose }] : [];
+  if ((restore.animation && !animation) || (restore.pose && pose.length === 0)) note(`the project's animation is for another skeleton (${restore.animation?.boneCount} bones, this one has ${boneCount}): left out`);
+  return { ...base, rootJoint, animation, pose };
+}
+
+/** Where the figure of a new animation turns: under the skeleton, at its horizontal middle (image pixels). */
+function figurePivotOf(rig: RigData): [number, number] {
+  const j = rig.skeleton.joints;
+  let minX = Infinity, maxX = -Infinity, maxY = -Infinity;
+  for (let i = 0; i < j.length; i += 2) {
+    minX = Math.min(minX, j[i]);
+    maxX = Math.max(maxX, j[i]);
+    maxY = Math.max(maxY, j[i + 1]);
+  }
+  return Number.isFinite(minX) ? [(minX + maxX) / 2, maxY] : [rig.width / 2, rig.height];
 }
 
 /**

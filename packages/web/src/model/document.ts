@@ -11,7 +11,10 @@ export function applyCommand(s: Snapshot, cmd: Command): Snapshot {
     case 'rotate':
     case 'ik':
     case 'arap':
+    case 'setPose':
       return { ...s, pose: [...s.pose, cmd] };
+    case 'animation':
+      return { ...s, animation: cmd.after, pose: cmd.poseAfter };
     case 'resetPose':
       return { ...s, pose: [] };
     case 'setRoot':
@@ -31,7 +34,10 @@ export function revertCommand(s: Snapshot, cmd: Command): Snapshot {
     case 'rotate':
     case 'ik':
     case 'arap':
+    case 'setPose':
       return { ...s, pose: s.pose.slice(0, -1) };
+    case 'animation':
+      return { ...s, animation: cmd.before, pose: cmd.poseBefore };
     case 'resetPose':
       return { ...s, pose: cmd.removed };
     case 'setRoot':

@@ -61,6 +61,9 @@ function applyEdit(rig: RigData, d: Deformation, weights: SkinWeights, pose: Fol
       for (let i = 0; i < edit.bones.length; i++) angles[edit.bones[i]] = edit.angles[i];
       return { angles, root: pose.root, rest: pose.rest };
     }
+    case 'setPose':
+      if (edit.relative) return { angles: pose.angles.map((a, i) => a + (edit.angles[i] ?? 0)), root: pose.root, rest: pose.rest };
+      return { angles: Float64Array.from(edit.angles), root: edit.root ? Float64Array.from(edit.root) : undefined, rest: pose.rest };
     case 'arap': {
       const transforms = poseSkeleton(h, rig.skeleton.joints, pose).transforms;
       return { angles: pose.angles, root: pose.root, rest: sculptedRest(edit.shape, weights, transforms, pose.rest) };

@@ -4,6 +4,7 @@
  * positive = clockwise on screen.
  */
 import type { ClassifiedMesh, ChordalAxis, Contour, Skeleton } from '../../../core/src/types.ts';
+import type { Animation } from '../../../core/src/animate/Animation.ts';
 
 /** The parts of a core `Rig` the editor keeps (the raw traced contours are left in the worker). */
 export interface RigData {
@@ -69,8 +70,19 @@ export interface ArapCommand {
   readonly shape: Float64Array;
 }
 
-/** An edit of the pose, replayed in order over the rest pose. */
-export type PoseEdit = RotateCommand | IKCommand | ArapCommand;
+/**
+ * A whole pose, e.g. restored from a project: every bone's local angle (radians) and the figure's affine (6 numbers);
+ * with `relative`, the angles are added to the pose below (unkeyed changes over an animation) and `root` is unused.
+ */
+export interface SetPoseCommand {
+  readonly type: 'setPose';
+  readonly angles: Float64Array;
+  readonly root?: Float64Array;
+  readonly relative?: boolean;
+}
+
+/** An edit of the pose, replayed in order over the rest pose (or over the animation's pose at the current time). */
+export type PoseEdit = RotateCommand | IKCommand | ArapCommand | SetPoseCommand;
 
 /** Everything the document holds at one moment. */
 export interface Snapshot {
@@ -86,6 +98,22 @@ export interface Snapshot {
   readonly limits?: Float64Array;
   /** ARAP pins: deformation-mesh vertex ids; absent: none. */
   readonly pins?: Int32Array;
+  /** The keyframe animation over the rig's bones (core's `Animation`, times in seconds); absent: none. */
+  readonly animation?: Animation;
+}
+
+/**
+ * Changes the animation (a key set or deleted, an easing, fps, duration, loop, a motion preset): the whole
+ * animation and the pose edits are swapped, so undo is a swap back. Setting a key folds the unkeyed pose
+ * edits into the keys, so they are cleared in `poseAfter`.
+ */
+export interface AnimationCommand {
+  readonly type: 'animation';
+  readonly label: string;
+  readonly before: Animation | undefined;
+  readonly after: Animation | undefined;
+  readonly poseBefore: readonly PoseEdit[];
+  readonly poseAfter: readonly PoseEdit[];
 }
 
 /** Clears the pose; remembers it so undo can bring it back. */
@@ -125,7 +153,7 @@ export interface ReplaceCommand {
 }
 
 /** Every change to the document: undoable, held as data. */
-export type Command = PoseEdit | ResetPoseCommand | ReplaceCommand | SetRootCommand | SetLimitsCommand | SetPinsCommand;
+export type Command = PoseEdit | ResetPoseCommand | ReplaceCommand | SetRootCommand | SetLimitsCommand | SetPinsCommand | AnimationCommand;
 
 /** The document: current snapshot plus undo and redo stacks. */
 export interface Doc {

@@ -246,3 +246,30 @@ function drawStroke(g: CanvasRenderingContext2D, s: readonly number[], px: numbe
   g.stroke();
   g.setLineDash([]);
 }
+
+/** A faint outline of a pose (the onion skin): the contour of the posed CDT and its bones, in `colour`. */
+export function drawGhost(g: CanvasRenderingContext2D, view: View, dpr: number, rig: RigData, points: PosedPoints, colour: string): void {
+  g.setTransform(dpr * view.scale, 0, 0, dpr * view.scale, dpr * view.ox, dpr * view.oy);
+  const px = 1 / view.scale;
+  const { triangles, neighbors } = rig.mesh;
+  const v = points.vertices;
+  g.beginPath();
+  for (let e = 0; e < triangles.length; e++) {
+    if (neighbors[e] !== -1) continue;
+    const a = triangles[e];
+    const b = triangles[e - (e % 3) + ((e % 3) + 1) % 3];
+    g.moveTo(v[2 * a], v[2 * a + 1]);
+    g.lineTo(v[2 * b], v[2 * b + 1]);
+  }
+  const j = points.joints;
+  const bones = rig.skeleton.bones;
+  for (let k = 0; k < bones.length; k += 2) {
+    g.moveTo(j[2 * bones[k]], j[2 * bones[k] + 1]);
+    g.lineTo(j[2 * bones[k + 1]], j[2 * bones[k + 1] + 1]);
+  }
+  g.setLineDash([5 * px, 4 * px]);
+  g.strokeStyle = colour;
+  g.lineWidth = 1.8 * px;
+  g.stroke();
+  g.setLineDash([]);
+}

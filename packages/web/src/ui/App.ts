@@ -11,6 +11,13 @@ import { decodePicture } from './decodePicture.ts';
 import { describeError } from './messages.ts';
 import { actionOf, type Action } from './shortcuts.ts';
 import { $, summaryOf, updateChrome } from './chrome.ts';
+import type { Restore } from '../editor/Editor.ts';
+import { onionSkinPoses } from '../../../core/src/animate/onionSkinPoses.ts';
+import { drawGhost } from '../render/drawOverlay.ts';
+import { hasAnyKey } from '../model/keys.ts';
+import { Timeline } from './Timeline.ts';
+import { ExportDialog } from './ExportDialog.ts';
+import { installAutosave, isProjectFile, openProjectText, saveProjectFile } from './projectActions.ts';
 
 const paper: [number, number, number] = [247, 245, 240];
 const detailDebounceMs = 180;
@@ -30,7 +37,17 @@ export class App {
   view: View = fitView(800, 600, 1024, 768);
   dpr = 1;
   stats: FrameStats = { frames: [] };
-  private readonly bitmaps = new Map<number, ImageBitmap>();
+  readonly bitmaps = new Map<number, ImageBitmap>();
+  /** The file each picture came from (a project keeps PNG bytes as they are). */
+  readonly sources = new Map<number, Blob>();
+  readonly timeline: Timeline;
+  readonly exporter: ExportDialog;
+  /** Off until the start-up restore is done, so the sample never overwrites an autosave. */
+  autosaveEnabled = false;
+  autosaves = 0;
+  /** Opens the bundled sample (set by main.ts). */
+  openSample: () => Promise<void> = async () => {};
+  private playClock: number | null = null;
   private shownRig: RigData | null = null;
   private axisBinding: Float64Array | null = null;
   private plates = new WeakMap<RigData, TextureSource | null>();
@@ -43,6 +60,10 @@ export class App {
     this.renderer = new GlRenderer($<HTMLCanvasElement>('gl'));
     this.overlay = $<HTMLCanvasElement>('overlay').getContext('2d')!;
     this.editor.subscribe(() => this.requestFrame());
+    this.timeline = new Timeline(this.editor);
+    this.timeline.onPlay = (on) => this.play(on);
+    this.exporter = new ExportDialog(this.editor, (id) => this.bitmaps.get(id));
+    installAutosave(this);
     this.bindPointer();
     this.bindChrome();
     this.bindFiles();
@@ -53,8 +74,10 @@ export class App {
   // ---- opening pictures -------------------------------------------------------------------
 
   /** Opens a picture file (also the bundled sample); failures are shown and leave the document as it was. */
-  async openBlob(blob: Blob, name: string, kind: PictureInfo['kind'] = 'file'): Promise<boolean> {
+  async openBlob(blob: Blob, name: string, kind: PictureInfo['kind'] = 'file', restore?: Restore): Promise<boolean> {
+    if (!restore && blob.size > 0 && (await isProjectFile(blob, name))) return openProjectText(this, await blob.text(), name);
     this.errorWhat = `“${name}”`;
+    this.play(false);
     let bitmap: ImageBitmap;
     this.editor.busy++;
     this.requestFrame();
@@ -62,9 +85,11 @@ export class App {
       bitmap = await decodePicture(blob, name, this.renderer.maxTextureSize);
       const id = this.editor.newPictureId();
       this.bitmaps.set(id, bitmap);
+      this.sources.set(id, blob);
       await this.pipeline.register(id, bitmap);
       this.editor.busy--;
-      return await this.editor.openPicture({ id, name, width: bitmap.width, height: bitmap.height, kind });
+      if (restore) this.editor.time = 0;
+      return await this.editor.openPicture({ id, name, width: bitmap.width, height: bitmap.height, kind }, restore);
     } catch (e) {
       this.editor.busy--;
       this.editor.fail(toEditorError(e));
@@ -109,7 +134,59 @@ export class App {
       pins: ed.tool === 'arap' ? ed.current.pins ?? null : null,
       handle: ed.arapHandle,
     });
+    this.drawOnion();
     updateChrome(this);
+    this.timeline.update();
+  }
+
+  /** Faint outlines of the keyed poses before and after the current time (not while playing). */
+  private drawOnion(): void {
+    const ed = this.editor;
+    const s = ed.current;
+    if (!this.timeline.onion || ed.playing || !s.rig || !hasAnyKey(s.animation)) return;
+    const onion = onionSkinPoses(s.animation, ed.time);
+    const previous = onion.previous && ed.pointsOf(onion.previous);
+    const next = onion.next && ed.pointsOf(onion.next);
+    if (previous) drawGhost(this.overlay, this.view, this.dpr, s.rig, previous, 'rgba(244, 162, 97, 0.75)');
+    if (next) drawGhost(this.overlay, this.view, this.dpr, s.rig, next, 'rgba(58, 134, 255, 0.6)');
+  }
+
+  /** Starts or stops playback: the time advances with the clock, wrapping when the animation loops. */
+  play(on: boolean): void {
+    const ed = this.editor;
+    const a = ed.current.animation;
+    if (on && (!a || !hasAnyKey(a))) return;
+    if (on && !a!.loop && ed.time >= a!.duration) ed.time = 0;
+    ed.setPlaying(on);
+    if (!on) {
+      if (this.playClock !== null) cancelAnimationFrame(this.playClock);
+      this.playClock = null;
+      return;
+    }
+    let last = performance.now();
+    const tick = (now: number) => {
+      const anim = ed.current.animation;
+      if (!ed.playing || !anim) return this.play(false);
+      const t = ed.time + (now - last) / 1000;
+      last = now;
+      if (t >= anim.duration && !anim.loop) {
+        ed.setTime(anim.duration);
+        return this.play(false);
+      }
+      ed.setTime(t >= anim.duration ? t % anim.duration : t);
+      this.playClock = requestAnimationFrame(tick);
+    };
+    this.playClock = requestAnimationFrame(tick);
+  }
+
+  /** Steps the timeline by whole frames. */
+  stepFrame(frames: number): void {
+    const a = this.editor.current.animation;
+    if (!a) return;
+    this.play(false);
+    const f = Math.round(this.editor.time * a.fps) + frames;
+    const count = Math.round(a.duration * a.fps) + (a.loop ? 0 : 1);
+    this.editor.setTime((((f % count) + count) % count) / a.fps);
   }
 
   /** A new rig (or picture) is shown: mesh, texture and plate change. */
@@ -180,6 +257,7 @@ export class App {
     el.addEventListener('pointerleave', () => this.editor.pointerLeave());
     window.addEventListener('keydown', (e) => {
       if (e.target instanceof HTMLInputElement && (e.target.type === 'text' || e.target.type === 'number')) return;
+      if (e.target instanceof HTMLSelectElement) return;
       const action = actionOf(e);
       if (!action) return;
       e.preventDefault();
@@ -201,7 +279,15 @@ export class App {
       case 'tool-arap': ed.setTool('arap'); break;
       case 'set-root': if (ed.selectedJoint !== null) ed.setRoot(ed.selectedJoint); break;
       case 'toggle-rigid': ed.setDeformMode(ed.deformMode === 'smooth' ? 'rigid' : 'smooth'); break;
-      case 'cancel': ed.cancel(); ed.lastError = null; this.requestFrame(); break;
+      case 'cancel': if (this.exporter.job) this.exporter.cancel(); ed.cancel(); ed.lastError = null; this.requestFrame(); break;
+      case 'play': this.play(!ed.playing); break;
+      case 'loop': ed.setTiming({ loop: !(ed.current.animation?.loop ?? true) }); break;
+      case 'set-key': ed.setKey(); break;
+      case 'delete-key': ed.deleteKey(); break;
+      case 'frame-back': this.stepFrame(-1); break;
+      case 'frame-next': this.stepFrame(1); break;
+      case 'save': void saveProjectFile(this); break;
+      case 'export': this.exporter.show(); break;
       case 'detail-down': this.setDetail(ed.current.detail - 0.1); break;
       case 'detail-up': this.setDetail(ed.current.detail + 0.1); break;
       default: {
@@ -210,6 +296,14 @@ export class App {
         this.requestFrame();
       }
     }
+  }
+
+  /** "New": forgets the autosave and opens the sample. */
+  async newSample(): Promise<void> {
+    this.play(false);
+    const { clearWork } = await import('../project/autosave.ts');
+    await clearWork().catch(() => {});
+    await this.openSample();
   }
 
   /** Sets the detail slider and re-runs the pipeline once the slider rests (stale results are dropped). */
@@ -246,6 +340,9 @@ export class App {
   private bindChrome(): void {
     const click = (id: string, action: Action) => $(id).addEventListener('click', () => this.run(action));
     click('open', 'open');
+    click('save', 'save');
+    click('export', 'export');
+    $('new').addEventListener('click', () => void this.newSample());
     click('tool-pose', 'tool-pose');
     click('tool-pen', 'tool-pen');
     click('tool-ik', 'tool-ik');

@@ -74,7 +74,8 @@ export function updateChrome(app: App): void {
   const error = app.errorText();
   $('error').hidden = !error;
   $('error-text').textContent = error;
-  $('status-hint').textContent = hints[state] ?? '';
+  const hint = hints[state] ?? '';
+  $('status-hint').textContent = ed.notice ? `${ed.notice} — ${hint}` : hint;
   $('status-info').textContent = app.summary();
   const rig = ed.current.rig;
   const dl = $('summary');

@@ -33,6 +33,7 @@ export function installHooks(app: App): void {
       return ed.current.pose.map((c) => {
         if (c.type === 'rotate') return { type: c.type, bone: c.bone, pivotJoint: c.pivotJoint, angleDeg: (c.angle * 180) / Math.PI, regionSize: c.region.length };
         if (c.type === 'ik') return { type: c.type, endJoint: c.endJoint, bones: Array.from(c.bones), target: [...c.target] };
+        if (c.type === 'setPose') return { type: c.type, relative: !!c.relative, bones: c.angles.length };
         return { type: c.type, vertices: c.shape.length / 2 };
       });
     },
@@ -143,6 +144,45 @@ export function installHooks(app: App): void {
     },
     setDetail(v: number) {
       app.setDetail(v);
+    },
+    /** The animation as plain JSON (null: none). */
+    get animation() {
+      const a = ed.current.animation;
+      return a ? JSON.parse(JSON.stringify(a)) : null;
+    },
+    get time() {
+      return ed.time;
+    },
+    get playing() {
+      return ed.playing;
+    },
+    get selectedKey() {
+      return ed.selectedKey;
+    },
+    get notice() {
+      return ed.notice;
+    },
+    get autosaves() {
+      return app.autosaves;
+    },
+    /** Export state: status, progress, and the last result's files (name, size, bytes as base64 for small checks). */
+    get exportState() {
+      const x = app.exporter;
+      return { status: x.status, progress: { ...x.progress }, ms: x.lastMs, files: x.lastFiles.map((f) => ({ name: f.name, size: f.bytes.length })) };
+    },
+    setTime(t: number) {
+      app.play(false);
+      ed.setTime(t);
+    },
+    play(on: boolean) {
+      app.play(on);
+    },
+    /** Screen positions (client px) of the timeline canvas's time `t` on row `row` (0: all keys). */
+    timelinePoint(t: number, row = 0) {
+      const c = document.getElementById('tl-canvas')!.getBoundingClientRect();
+      const a = ed.current.animation;
+      const duration = a?.duration ?? 2;
+      return { x: c.left + 96 + (t / duration) * (c.width - 96 - 14), y: c.top + 18 + row * 16 + 8 };
     },
     setLayer(name: keyof typeof app.layers, on: boolean) {
       app.layers[name] = on;

@@ -14,6 +14,10 @@ export function describeError(e: EditorError, what: string): string {
       return `The outline is too short: draw a closed shape with the pen.${keep}`;
     case 'SELF_CROSSING_STROKE':
       return `The outline crosses itself: draw it without crossing.${keep}`;
+    case 'NOT_A_PROJECT':
+      return `${what} cannot be opened as a Hone project: ${e.message}.${keep}`;
+    case 'NOTHING_TO_SAVE':
+      return e.message;
     case 'NOT_A_PICTURE':
     case 'EMPTY_FILE':
     case 'PICTURE_TOO_LARGE':

@@ -1,7 +1,8 @@
 /** What a key press asks for; the key bindings shown in the page are these. */
 export type Action =
   | 'undo' | 'redo' | 'reset' | 'open' | 'tool-pose' | 'tool-pen' | 'tool-ik' | 'tool-arap' | 'set-root' | 'toggle-rigid' | 'cancel'
-  | 'layer-contour' | 'layer-triangles' | 'layer-axis' | 'layer-skeleton' | 'detail-down' | 'detail-up';
+  | 'layer-contour' | 'layer-triangles' | 'layer-axis' | 'layer-skeleton' | 'detail-down' | 'detail-up'
+  | 'play' | 'loop' | 'set-key' | 'delete-key' | 'frame-back' | 'frame-next' | 'save' | 'export';
 
 /** Maps a key event to an action (null: not ours). */
 export function actionOf(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'shiftKey' | 'altKey'>): Action | null {
@@ -9,6 +10,7 @@ export function actionOf(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 
   const key = e.key.toLowerCase();
   if (mod && key === 'z') return e.shiftKey ? 'redo' : 'undo';
   if (mod && key === 'y') return 'redo';
+  if (mod && key === 's') return 'save';
   if (mod || e.altKey) return null;
   switch (key) {
     case 'escape': return 'cancel';
@@ -26,6 +28,13 @@ export function actionOf(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 
     case '4': return 'layer-skeleton';
     case '[': return 'detail-down';
     case ']': return 'detail-up';
+    case ' ': return 'play';
+    case 'l': return 'loop';
+    case 's': return 'set-key';
+    case 'delete': case 'backspace': return 'delete-key';
+    case ',': return 'frame-back';
+    case '.': return 'frame-next';
+    case 'e': return 'export';
     default: return null;
   }
 }

@@ -1,0 +1,258 @@
+// Animation, projects and exports in the editor, in Debian's Chromium: presets, keys, scrubbing, onion skin,
+// save / open / autosave, a damaged project, GIF export and Cancel.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import type { ViteDevServer } from 'vite';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import sharp from 'sharp';
+import { launchBrowser, openEditor, startServer, waitReady, webDir } from './harness.ts';
+import { shoot, type Shot } from './pixels.ts';
+
+type P = { x: number; y: number };
+type Anim = { name: string; duration: number; fps: number; loop: boolean; boneCount: number; rotations: { bone: number; keys: { time: number; angle: number; easing: string }[] }[]; figure: unknown[] };
+type Hone = {
+  ready: boolean; busy: boolean; anglesDeg: number[] | null; animation: Anim | null; time: number; playing: boolean;
+  pose: { type: string; bone?: number; angleDeg?: number }[]; notice: string; errorText: string; autosaves: number; undoCount: number;
+  picture: { name: string; kind: string } | null;
+  exportState: { status: string; progress: { done: number; total: number }; files: { name: string; size: number }[] };
+  skeleton(): { joints: { x: number; y: number; kind: number }[]; bones: number[] } | null;
+  toClient(x: number, y: number): P;
+  pick(x: number, y: number): { bone: number; pivotJoint: number; tipJoint: number } | null;
+  setTime(t: number): void;
+  play(on: boolean): void;
+  timelinePoint(t: number, row?: number): P;
+  setDeformMode(mode: 'smooth' | 'rigid'): void;
+};
+declare const window: Window & { __hone: Hone };
+
+const screenshots = resolve(webDir, '../../docs/screenshots');
+let server: ViteDevServer;
+let browser: Browser;
+let page: Page;
+let savedText = '';
+const errors: string[] = [];
+const hone = <K extends keyof Hone>(key: K) => page.evaluate((k) => JSON.parse(JSON.stringify(window.__hone[k as keyof Hone] ?? null)), key) as Promise<Hone[K]>;
+const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const toClient = (p: P) => page.evaluate((q) => window.__hone.toClient(q.x, q.y), p);
+
+/** Pixels of the stage (the canvas area) that differ by more than 30 in some channel. */
+async function changedPixels(a: Shot, b: Shot): Promise<number> {
+  const box = (await page.locator('#stage').boundingBox())!;
+  let n = 0;
+  for (let y = Math.ceil(box.y); y < box.y + box.height; y++) {
+    for (let x = Math.ceil(box.x); x < box.x + box.width; x++) {
+      const k = 4 * (y * a.width + x);
+      if (Math.abs(a.data[k] - b.data[k]) > 30 || Math.abs(a.data[k + 1] - b.data[k + 1]) > 30 || Math.abs(a.data[k + 2] - b.data[k + 2]) > 30) n++;
+    }
+  }
+  return n;
+}
+
+/** Drags the limb whose end joint is farthest left by `deg` degrees about its pivot; returns the bone turned. */
+async function turnLeftLimb(deg: number): Promise<number> {
+  const sk = (await page.evaluate(() => window.__hone.skeleton()))!;
+  const ends = sk.joints.map((j, i) => ({ ...j, i })).filter((j) => j.kind === 0).sort((a, b) => a.x - b.x);
+  const tip = ends[0];
+  const k = sk.bones.findIndex((j) => j === tip.i);
+  const other = sk.joints[sk.bones[k % 2 === 0 ? k + 1 : k - 1]];
+  const at = { x: tip.x + 0.3 * (other.x - tip.x), y: tip.y + 0.3 * (other.y - tip.y) };
+  const picked = (await page.evaluate((q) => window.__hone.pick(q.x, q.y), at))!;
+  const pivot = sk.joints[picked.pivotJoint];
+  const c = await toClient(at);
+  const p = await toClient(pivot);
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.down();
+  const r = Math.hypot(c.x - p.x, c.y - p.y);
+  const a0 = Math.atan2(c.y - p.y, c.x - p.x);
+  for (let s = 1; s <= 10; s++) await page.mouse.move(p.x + r * Math.cos(a0 + ((deg * Math.PI) / 180) * (s / 10)), p.y + r * Math.sin(a0 + ((deg * Math.PI) / 180) * (s / 10)));
+  await page.mouse.up();
+  return picked.bone;
+}
+
+/** Clicks the timeline at time t (row 0: the ruler-side "all keys" row; -1: the ruler). */
+async function clickTimeline(t: number, row = -1) {
+  const p = await page.evaluate((q) => window.__hone.timelinePoint(q.t, q.row), { t, row });
+  await page.mouse.click(p.x, p.y);
+}
+
+beforeAll(async () => {
+  mkdirSync(screenshots, { recursive: true });
+  ({ server } = await startServer());
+  browser = await launchBrowser();
+  page = await openEditor(browser, server.resolvedUrls!.local[0], errors);
+  await waitReady(page, 60_000);
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+describe('animation in the editor', () => {
+  it('the wave preset plays: the pose changes over time, in state and in pixels', async () => {
+    await page.selectOption('#tl-motion', 'wave');
+    const a = (await hone('animation'))!;
+    expect(a.name).toBe('wave');
+    expect(a.rotations.length).toBeGreaterThan(0);
+    expect(await hone('notice')).toMatch(/^wave applied/);
+    await page.click('#tl-play');
+    expect(await hone('playing')).toBe(true);
+    const samples: { t: number; angles: number[]; shot: Shot }[] = [];
+    for (let i = 0; i < 3; i++) {
+      await page.waitForTimeout(230);
+      const [t, angles] = await page.evaluate(() => [window.__hone.time, window.__hone.anglesDeg!] as const);
+      samples.push({ t, angles, shot: await shoot(page) });
+    }
+    await page.click('#tl-play');
+    expect(await hone('playing')).toBe(false);
+    expect(new Set(samples.map((s) => s.t.toFixed(3))).size).toBe(3); // the clock moved
+    const bone = a.rotations[0].bone;
+    const spread = Math.max(...samples.map((s) => s.angles[bone])) - Math.min(...samples.map((s) => s.angles[bone]));
+    const anyChange = Math.max(...a.rotations.map((r) => Math.abs(samples[0].angles[r.bone] - samples[1].angles[r.bone]) + Math.abs(samples[1].angles[r.bone] - samples[2].angles[r.bone])));
+    expect(anyChange).toBeGreaterThan(3); // degrees
+    void spread;
+    expect(await changedPixels(samples[0].shot, samples[1].shot)).toBeGreaterThan(200);
+    expect(await changedPixels(samples[1].shot, samples[2].shot)).toBeGreaterThan(200);
+    // Screenshot for the README: paused mid-wave, onion skin of the keys either side, a key selected.
+    await page.evaluate(() => window.__hone.setTime(0.3));
+    await clickTimeline(0.5, 0);
+    await page.mouse.move(5, 5);
+    await frame();
+    writeFileSync(resolve(screenshots, 'timeline.png'), (await shoot(page)).png);
+    expect(errors).toEqual([]);
+  });
+
+  it('two keys set by hand interpolate when scrubbed; easing per key; undo', async () => {
+    await page.click('#new');
+    await page.waitForFunction(() => window.__hone.ready && window.__hone.animation === null && window.__hone.picture?.kind === 'sample');
+    const bone = await turnLeftLimb(30);
+    const a0 = (await hone('anglesDeg'))![bone];
+    expect(Math.abs(a0)).toBeGreaterThan(10);
+    await page.keyboard.press('s'); // key at 0
+    let anim = (await hone('animation'))!;
+    expect(anim.rotations.find((r) => r.bone === bone)!.keys.map((k) => k.time)).toEqual([0]);
+    expect(await hone('pose')).toEqual([]); // the edit became a key
+    await clickTimeline(1); // scrub on the ruler to 1 s
+    expect(await hone('time')).toBeCloseTo(1, 1);
+    await turnLeftLimb(30);
+    const a1 = (await hone('anglesDeg'))![bone];
+    expect(Math.abs(a1 - a0)).toBeGreaterThan(15);
+    await page.keyboard.press('s');
+    anim = (await hone('animation'))!;
+    const track = anim.rotations.find((r) => r.bone === bone)!;
+    expect(track.keys.length).toBe(2);
+    const t1 = track.keys[1].time;
+    // Scrub (drag on the ruler) to half-way: the angle is half-way (linear easing).
+    const from = await page.evaluate(() => window.__hone.timelinePoint(0, -1));
+    const to = await page.evaluate((t) => window.__hone.timelinePoint(t, -1), t1 / 2);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move((from.x + to.x) / 2, to.y, { steps: 3 });
+    await page.mouse.move(to.x, to.y, { steps: 3 });
+    await page.mouse.up();
+    const tMid = await hone('time');
+    expect(tMid).toBeCloseTo(t1 / 2, 1);
+    const expected = a0 + (a1 - a0) * (tMid / t1);
+    expect((await hone('anglesDeg'))![bone]).toBeCloseTo(expected, 1);
+    // Select the first key (all-keys row) and make it a step: the angle holds until the next key.
+    await clickTimeline(0, 0);
+    expect(await hone('time')).toBe(0);
+    await page.selectOption('#tl-easing', 'step');
+    await page.evaluate((t) => window.__hone.setTime(t), tMid);
+    expect((await hone('anglesDeg'))![bone]).toBeCloseTo(a0, 3);
+    await page.keyboard.press('Control+z');
+    expect((await hone('anglesDeg'))![bone]).toBeCloseTo(expected, 1);
+    expect(errors).toEqual([]);
+  });
+
+  it('Save project downloads a project; after a reload the autosave restores pose and animation', async () => {
+    const before = (await hone('animation'))!;
+    const tMid = await hone('time');
+    const anglesBefore = (await hone('anglesDeg'))!;
+    const [download] = await Promise.all([page.waitForEvent('download'), page.keyboard.press('Control+s')]);
+    expect(download.suggestedFilename()).toMatch(/\.hone\.json$/);
+    savedText = readFileSync((await download.path())!, 'utf8');
+    const file = JSON.parse(savedText);
+    expect(file.format).toBe('hone-project');
+    expect(file.animation.rotations).toEqual(before.rotations);
+    await page.waitForFunction(() => window.__hone.autosaves > 0, undefined, { timeout: 5000 });
+    await page.waitForTimeout(500); // the last change's autosave
+    await page.reload();
+    await waitReady(page, 60_000);
+    expect(await hone('notice')).toMatch(/restored your work/);
+    const after = (await hone('animation'))!;
+    expect(after.rotations).toEqual(before.rotations);
+    expect(after.duration).toBe(before.duration);
+    await page.evaluate((t) => window.__hone.setTime(t), tMid);
+    const anglesAfter = (await hone('anglesDeg'))!;
+    anglesAfter.forEach((v, i) => expect(v).toBeCloseTo(anglesBefore[i], 6));
+    expect(errors).toEqual([]);
+  });
+
+  it('a damaged or foreign project is refused with a clear message and the work stays', async () => {
+    const before = await hone('animation');
+    const undo = await hone('undoCount');
+    const picture = await hone('picture');
+    const tries = [
+      { name: 'broken.hone.json', text: savedText.slice(0, Math.floor(savedText.length / 2)), words: /not valid JSON/ },
+      { name: 'other.json', text: '{"name": "someone else\'s file", "version": 3}', words: /Hone project/ },
+      { name: 'bad-anim.hone.json', text: savedText.replace(/"duration":\s*([\d.]+)/, '"duration": -$1'), words: /animation\.duration/ },
+    ];
+    for (const t of tries) {
+      await page.setInputFiles('#file', { name: t.name, mimeType: 'application/json', buffer: Buffer.from(t.text) });
+      await page.locator('#error').waitFor({ state: 'visible', timeout: 5000 });
+      const text = (await page.locator('#error-text').textContent())!;
+      expect(text, t.name).toMatch(/cannot be opened as a Hone project/);
+      expect(text, t.name).toMatch(t.words);
+      expect(text).toMatch(/unchanged/);
+      expect(await hone('animation')).toEqual(before);
+      expect(await hone('picture')).toEqual(picture);
+      expect(await hone('undoCount')).toBe(undo);
+      await page.click('#error-close');
+    }
+    // The good file opens (Open accepts .hone.json).
+    await page.setInputFiles('#file', { name: 'mine.hone.json', mimeType: 'application/json', buffer: Buffer.from(savedText) });
+    await page.waitForFunction(() => window.__hone.picture?.name === 'mine' && window.__hone.ready);
+    expect((await hone('animation'))!.rotations).toEqual(before!.rotations);
+  });
+
+  it('exports a GIF from the editor in the worker, and Cancel stops an export', async () => {
+    await page.keyboard.press('e');
+    await page.locator('#export-dialog').waitFor({ state: 'visible' });
+    await page.selectOption('#export-format', 'gif');
+    await page.fill('#export-width', '160');
+    await page.fill('#export-height', '160');
+    const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.click('#export-go')]);
+    expect(download.suggestedFilename()).toMatch(/\.gif$/);
+    const bytes = readFileSync((await download.path())!);
+    expect(bytes.subarray(0, 6).toString('latin1')).toBe('GIF89a');
+    const meta = await sharp(bytes, { animated: true }).metadata();
+    const anim = (await hone('animation'))!;
+    expect(meta.width).toBe(160);
+    expect(meta.pages).toBe(Math.round(anim.duration * anim.fps));
+    expect(meta.pages).toBeGreaterThan(1);
+    expect((await hone('exportState')).status).toBe('done');
+
+    // A big PNG sequence, cancelled while it renders: it stops, nothing is offered, the page stays live.
+    await page.selectOption('#export-format', 'png-sequence');
+    await page.fill('#export-width', '2048');
+    await page.fill('#export-height', '2048');
+    let downloads = 0;
+    page.on('download', () => downloads++);
+    await page.click('#export-go');
+    await page.waitForFunction(() => window.__hone.exportState.progress.done >= 1 && window.__hone.exportState.progress.total > 1, undefined, { timeout: 60_000 });
+    await page.locator('#export-cancel').waitFor({ state: 'visible' });
+    await page.click('#export-cancel');
+    const st = await hone('exportState');
+    expect(st.status).toBe('cancelled');
+    expect(st.progress.done).toBeLessThan(st.progress.total);
+    await page.waitForTimeout(600);
+    expect(downloads).toBe(0);
+    expect(await page.locator('#export-links a').count()).toBe(0);
+    expect(await page.locator('#export-cancel').isHidden()).toBe(true);
+    await page.click('#export-close');
+    expect(await hone('notice')).toMatch(/cancelled/);
+    expect(errors).toEqual([]);
+  });
+});
