@@ -13,14 +13,16 @@ export { buildSkeleton, type SkeletonOptions } from './skeleton/buildSkeleton.ts
 export { pickPart } from './pick/pickPart.ts';
 export { partRegion } from './pick/partRegion.ts';
 export { locateTriangle } from './pick/locateTriangle.ts';
+export { findLoopCuts } from './pick/findLoopCuts.ts';
 export { rotatePart } from './deform/rotatePart.ts';
 export { poseMesh, type PartRotation } from './deform/poseMesh.ts';
 export { renderMesh } from './render/renderMesh.ts';
 export { posePicture } from './render/posePicture.ts';
-export { buildRig, buildRigFromStroke, defaultMaxPixels, type Rig, type RigOptions, type RigTimings } from './pipeline/buildRig.ts';
+export { buildRig, buildRigFromStroke, defaultMaxPixels, type Rig, type RigPiece, type RigOptions, type RigTimings } from './pipeline/buildRig.ts';
+export { attachPiece, type PieceAttachment } from './pipeline/attachPiece.ts';
 export { rigToJson } from './io/rigToJson.ts';
 export { rigFromJson, type LoadedRig } from './io/rigFromJson.ts';
-export { triangleClassNames, type RigJson } from './io/rigJson.ts';
+export { triangleClassNames, type RigJson, type RigPieceJson } from './io/rigJson.ts';
 export { checkContour } from './check/checkContour.ts';
 export { checkSimplePolygon } from './check/checkSimplePolygon.ts';
 export { checkTriMesh } from './check/checkTriMesh.ts';

@@ -85,7 +85,7 @@ afterAll(async () => {
 });
 
 describe('deformation', () => {
-  it('FK: turning the upper arm carries the forearm and the hand, smoothly', async () => {
+  it('FK: turning the upper arm carries the forearm and the hand', async () => {
     const { hand, elbow, base, far, joints } = await arm('right');
     const before = await shotWithout();
     // A press on the upper arm nearer the elbow: the pivot (the farther end) is the shoulder side.
@@ -119,7 +119,7 @@ describe('deformation', () => {
     expect(boxDifference(before, after, farC.x, farC.y, 10)).toBeLessThan(1);
     await layers(['contour', 'skeleton']);
     await away();
-    writeFileSync(resolve(screenshots, 'fk-smooth.png'), (await shoot(page)).png);
+    writeFileSync(resolve(screenshots, 'fk-drag.png'), (await shoot(page)).png);
     await page.keyboard.press('r');
     expect(errors).toEqual([]);
   });

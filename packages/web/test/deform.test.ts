@@ -26,6 +26,7 @@ describe('deformation in the editor (the cross)', () => {
   let centre: { x: number; y: number };
   beforeEach(async () => {
     ed = new Editor(strokePipeline());
+    ed.setDeformMode('smooth'); // these tests pin the smooth skinning; the default is the paper's rigid mode
     await ed.openStroke(crossStroke());
     await flush();
     tip = jointNear(ed, 470, 300);

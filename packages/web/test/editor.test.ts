@@ -31,6 +31,7 @@ describe('editor tools, headless', () => {
   let ed: Editor;
   beforeEach(async () => {
     ed = new Editor(strokePipeline());
+    ed.setDeformMode('smooth'); // these tests pin the smooth skinning; the default is the paper's rigid mode
     await drawCross(ed);
   });
 

@@ -2,8 +2,11 @@
 export const helpText = `hone — one picture of a 2D character becomes a puppet.
 
 Usage:
-  hone rig <picture|stroke.json> [-o rig.json] [--detail D] [--no-bends]
+  hone rig <picture|stroke.json> [-o rig.json] [--detail D] [--no-bends] [--holes] [--loop-cut X,Y ...]
+           [--pieces [--min-piece-area F]]
       Find the contour, CDT, chordal axis and skeleton; print (or write) hone-rig JSON.
+      --holes honours holes (the skeleton loops round them; each loop is cut where it is thinnest, or at
+      --loop-cut); --pieces keeps every piece above F (default 0.02) of the largest, each with its skeleton.
   hone pick <rig.json> --at X,Y
       Which part a click at X,Y moves: {bone, pivot, tip, triangles, fallback}.
   hone pose <picture> --at X,Y --rotate DEG -o out.png [--smooth] [--mesh-out mesh.json] [--detail D] [--no-bends]
@@ -20,6 +23,7 @@ Usage:
   hone bench <pictures...> [--runs N]
       Median milliseconds per pipeline stage and the sizes built, as JSON.
 
+Every pose also takes --holes.
 Pictures: png, jpg, gif, webp, up to 4096×4096 pixels. Stroke files: {"points": [[x, y], ...]}.
 Coordinates are picture pixels, origin top-left, y down. --detail in [0, 1] (default 0.5).
 Errors print one line "hone <command>: <file>: <problem> [CODE]" and exit with status 1.

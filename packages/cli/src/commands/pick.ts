@@ -23,7 +23,7 @@ export async function runPick(args: string[], out: Output): Promise<void> {
       throw new CliError(path, 'not a hone rig: not JSON', 'NOT_A_RIG');
     }
     const rig = rigFromJson(value, path);
-    const part = pickPart(rig.skeleton, rig.mesh, x, y);
+    const part = pickPart(rig.skeleton, rig.mesh, x, y, rig.loopCuts.length ? rig.loopCuts : undefined);
     const joint = (j: number) => [rig.skeleton.joints[2 * j], rig.skeleton.joints[2 * j + 1]];
     return { bone: part.bone, pivot: joint(part.pivotJoint), tip: joint(part.tipJoint), triangles: Array.from(part.triangles), fallback: part.fallback };
   });

@@ -75,7 +75,7 @@ export async function runPose(args: string[], _out: Output): Promise<void> {
       const deformation = prepareDeformation(rig, { density });
       return meshOf(deformation.mesh, turnPartSmoothly(rig, deformation, x, y, angle).vertices);
     }
-    const part = pickPart(rig.skeleton, rig.mesh, x, y);
+    const part = pickPart(rig.skeleton, rig.mesh, x, y, rig.loopCuts.length ? rig.loopCuts : undefined);
     const pivotX = rig.skeleton.joints[2 * part.pivotJoint];
     const pivotY = rig.skeleton.joints[2 * part.pivotJoint + 1];
     return meshOf(rig.mesh, rotatePart(rig.mesh.vertices, rig.mesh.triangles, part.triangles, pivotX, pivotY, angle));

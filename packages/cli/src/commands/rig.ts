@@ -3,11 +3,14 @@ import { parseFlags } from '../args.ts';
 import { rigInput } from '../io/rigInput.ts';
 import { writeFileAtomic } from '../io/writeFileAtomic.ts';
 import { CliError, type Output } from '../output.ts';
-import { rigFlags, rigOptionsFrom } from './rigOptions.ts';
+import { pieceFlags, rigFlags, rigOptionsFrom } from './rigOptions.ts';
 
-/** `hone rig <input> [-o rig.json] [--detail D] [--no-bends]`: writes the hone-rig JSON. */
+/**
+ * `hone rig <input> [-o rig.json] [--detail D] [--no-bends] [--no-holes] [--loop-cut X,Y ...] [--pieces [--min-piece-area F]]`:
+ * writes the hone-rig JSON (with `--pieces`, the other pieces under `pieces`; the top level stays the main piece).
+ */
 export async function runRig(args: string[], out: Output): Promise<void> {
-  const { values, positionals } = parseFlags(args, { output: { type: 'string', short: 'o' }, ...rigFlags });
+  const { values, positionals } = parseFlags(args, { output: { type: 'string', short: 'o' }, ...rigFlags, ...pieceFlags });
   if (positionals.length !== 1) throw new CliError('', 'rig takes one input: hone rig <picture-or-stroke.json> [-o rig.json]');
   const { rig } = await rigInput(positionals[0], rigOptionsFrom(values));
   const text = `${JSON.stringify(rigToJson(rig))}\n`;

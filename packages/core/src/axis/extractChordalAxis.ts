@@ -24,6 +24,11 @@ export interface ChordalAxisOptions {
  * two terminals and a chain of sleeves) both ends are pruned along the one chain; if the two absorptions
  * overlap, the axis is the single midpoint of the longest interior edge in the overlap. Adjacent
  * junctions share the midpoint of their common edge. For a polygon without holes the result is a tree.
+ *
+ * Holes (a mesh whose triangle adjacency has cycles, from `triangulatePolygon(polygon, holes)`): hole edges
+ * are contour edges like any other, so classes and pruning are unchanged; the axis then has one cycle around
+ * each hole (pruning starts at terminals only, and a branch leading to a hole always meets a junction first).
+ * A mesh of sleeves only (an annulus: no terminal, no junction) gives the closed ring of its chord midpoints.
  * @param mesh A classified contour CDT (e.g. `classifyTriangles(triangulatePolygon(polygon))`).
  * @returns The axis: `vertices` `[x0, y0, ...]` in image pixels; `edges` `[i0, j0, ...]`;
  *   `vertexTriangles`: a junction centre's own triangle, an edge midpoint's triangle on the side the axis
@@ -42,7 +47,16 @@ export function extractChordalAxis(mesh: ClassifiedMesh, options: ChordalAxisOpt
   }
   const twin = twinHalfEdges(mesh, count);
   let junctions = 0;
-  for (let t = 0; t < count; t++) if (mesh.classes[t] === TriangleClass.junction) junctions++;
+  let terminals = 0;
+  for (let t = 0; t < count; t++) {
+    if (mesh.classes[t] === TriangleClass.junction) junctions++;
+    else if (mesh.classes[t] === TriangleClass.terminal) terminals++;
+  }
+  if (junctions === 0 && terminals === 0) {
+    // A ring of sleeves around one hole (an annulus): the axis is the closed ring of chord midpoints; no end to prune from.
+    emitTriangles(out, twin, new Uint8Array(count), new Uint8Array(3 * count));
+    return finish(out);
+  }
   if (junctions === 0) {
     pathAxis(out, twin, prune);
     return finish(out);
@@ -207,7 +221,7 @@ function pruneBranches(mesh: ClassifiedMesh, twin: Int32Array, removed: Uint8Arr
         cut[entry] = 1;
         break;
       }
-      // A sleeve (a terminal cannot follow: the mesh has a junction, and its dual graph is a tree).
+      // A sleeve (a terminal cannot follow: a chain of sleeves from a terminal to a terminal is the whole mesh, which has a junction).
       removed[u] = 1;
       region[length++] = triangles[prevHalfEdge(entry)];
       h = otherInteriorEdge(neighbors, u, entry);

@@ -3,16 +3,17 @@ import type { ChordalAxis, TriMesh } from '../types.ts';
 /**
  * Checks a chordal axis; returns the problems found, an empty list when it is fine.
  *
- * Checked: array lengths; edge ids in range, no loop edge, no repeated edge; the axis is a tree
- * (connected, edges = vertices - 1), as for a polygon without holes; widths finite and positive;
+ * Checked: array lengths; edge ids in range, no loop edge, no repeated edge; the axis is connected with
+ * edges = vertices − 1 + holes (a tree for a polygon without holes, one independent cycle per hole); widths finite and positive;
  * with a mesh, every vertex's triangle exists and holds the vertex (barycentric coordinates
  * >= -1e-9, so midpoints on the triangle's edges pass), hence every vertex lies in the polygon.
  * @param axis The axis (vertices `[x0, y0, ...]` in image pixels, edges `[i0, j0, ...]`).
  * @param mesh The triangulation the axis was extracted from, to check `vertexTriangles`.
+ * @param holes How many holes the triangulated polygon has. Default 0.
  * @returns Human-readable problems, at most a few per kind.
  * @example expect(checkAxis(axis, mesh)).toEqual([])
  */
-export function checkAxis(axis: ChordalAxis, mesh?: TriMesh): string[] {
+export function checkAxis(axis: ChordalAxis, mesh?: TriMesh, holes = 0): string[] {
   const { vertices, edges, vertexTriangles, vertexWidths } = axis;
   const n = vertices.length >> 1;
   if (vertices.length % 2 || edges.length % 2 || vertexTriangles.length !== n || vertexWidths.length !== n) {
@@ -30,7 +31,7 @@ export function checkAxis(axis: ChordalAxis, mesh?: TriMesh): string[] {
   }
   keys.sort();
   for (let i = 0; i + 1 < keys.length; i++) if (keys[i] === keys[i + 1]) problems.push(`edge ${Math.floor(keys[i] / n)}–${keys[i] % n} repeated`);
-  if (edges.length / 2 !== n - 1) problems.push(`${edges.length / 2} edges for ${n} vertices: not a tree`);
+  if (edges.length / 2 !== n - 1 + holes) problems.push(`${edges.length / 2} edges for ${n} vertices: ${holes ? `not ${holes} independent cycles` : 'not a tree'}`);
   const reached = countReached(n, edges);
   if (reached !== n) problems.push(`axis not connected: ${reached} of ${n} vertices reached from vertex 0`);
   for (let v = 0; v < n; v++) {

@@ -13,6 +13,10 @@ export interface LoadedRig {
   readonly mesh: ClassifiedMesh;
   /** The skeleton (bone paths empty when the file has none). */
   readonly skeleton: Skeleton;
+  /** Loop cuts for picking, `[a0, b0, ...]` triangulation vertex ids (empty when the file has none). */
+  readonly loopCuts: Uint32Array;
+  /** Every piece, the top level first (`pieces[0]` holds the same mesh, skeleton and cuts as above). */
+  readonly pieces: readonly { readonly mesh: ClassifiedMesh; readonly skeleton: Skeleton; readonly loopCuts: Uint32Array }[];
 }
 
 /**
@@ -30,24 +34,32 @@ export function rigFromJson(value: unknown, name = 'rig'): LoadedRig {
   if (rig.version !== 1) fail(`unsupported version ${JSON.stringify(rig.version)} (expected 1)`);
   const width = positiveInteger(rig.width) ?? fail('"width" must be a positive integer');
   const height = positiveInteger(rig.height) ?? fail('"height" must be a positive integer');
-  const triangulation = isObject(rig.triangulation) ? rig.triangulation : fail('missing "triangulation"');
-  const skeletonValue = isObject(rig.skeleton) ? rig.skeleton : fail('missing "skeleton"');
+  const main = readPiece(rig, '', fail);
+  const extra = rig.pieces === undefined ? [] : Array.isArray(rig.pieces) ? rig.pieces : fail('"pieces" must be a list');
+  const pieces = [main, ...extra.map((piece: unknown, i: number) => (isObject(piece) ? readPiece(piece, `pieces[${i}].`, fail) : fail(`"pieces[${i}]" must be an object`)))];
+  return { width, height, mesh: main.mesh, skeleton: main.skeleton, loopCuts: main.loopCuts, pieces };
+}
 
-  const vertices = readPoints(triangulation.vertices) ?? fail('"triangulation.vertices" must be [[x, y], ...]');
+/** Reads one piece's triangulation, skeleton and loop cuts (the top level, or an entry of `pieces`). */
+function readPiece(rig: Record<string, unknown>, where: string, fail: (why: string) => never) {
+  const triangulation = isObject(rig.triangulation) ? rig.triangulation : fail(`missing "${where}triangulation"`);
+  const skeletonValue = isObject(rig.skeleton) ? rig.skeleton : fail(`missing "${where}skeleton"`);
+
+  const vertices = readPoints(triangulation.vertices) ?? fail(`"${where}triangulation.vertices" must be [[x, y], ...]`);
   const vertexCount = vertices.length / 2;
-  const triangles = readIds(triangulation.triangles, 3, vertexCount) ?? fail('"triangulation.triangles" must be [[a, b, c], ...] of vertex ids');
-  const classes = readClasses(triangulation.classes, triangles.length / 3) ?? fail('"triangulation.classes" must name one class per triangle');
+  const triangles = readIds(triangulation.triangles, 3, vertexCount) ?? fail(`"${where}triangulation.triangles" must be [[a, b, c], ...] of vertex ids`);
+  const classes = readClasses(triangulation.classes, triangles.length / 3) ?? fail(`"${where}triangulation.classes" must name one class per triangle`);
   const neighbors = linkTriangles(triangles, vertexCount);
 
-  const jointList = Array.isArray(skeletonValue.joints) ? skeletonValue.joints : fail('"skeleton.joints" must be a list');
+  const jointList = Array.isArray(skeletonValue.joints) ? skeletonValue.joints : fail(`"${where}skeleton.joints" must be a list`);
   const joints = new Float64Array(jointList.length * 2);
   const jointKinds = new Uint8Array(jointList.length);
   const jointTriangles = new Int32Array(jointList.length);
   jointList.forEach((joint: unknown, j: number) => {
-    if (!isObject(joint) || !Number.isFinite(joint.x) || !Number.isFinite(joint.y)) fail(`joint ${j} needs finite "x" and "y"`);
+    if (!isObject(joint) || !Number.isFinite(joint.x) || !Number.isFinite(joint.y)) fail(`${where}joint ${j} needs finite "x" and "y"`);
     const entry = joint as Record<string, unknown>;
     const kind = JointKind[entry.kind as keyof typeof JointKind];
-    if (kind === undefined) fail(`joint ${j} has unknown kind ${JSON.stringify(entry.kind)}`);
+    if (kind === undefined) fail(`${where}joint ${j} has unknown kind ${JSON.stringify(entry.kind)}`);
     joints[2 * j] = entry.x as number;
     joints[2 * j + 1] = entry.y as number;
     jointKinds[j] = kind;
@@ -56,14 +68,12 @@ export function rigFromJson(value: unknown, name = 'rig'): LoadedRig {
       ? (triangle as number)
       : locateTriangle(vertices, triangles, joints[2 * j], joints[2 * j + 1]);
   });
-  const bones = readIds(skeletonValue.bones, 2, jointList.length) ?? fail('"skeleton.bones" must be [[i, j], ...] of joint ids');
+  const bones = readIds(skeletonValue.bones, 2, jointList.length) ?? fail(`"${where}skeleton.bones" must be [[i, j], ...] of joint ids`);
   const bonePathStarts = new Uint32Array(bones.length / 2 + 1);
-  return {
-    width,
-    height,
-    mesh: { vertices, triangles, neighbors, classes },
-    skeleton: { joints, jointKinds, jointTriangles, bones, bonePaths: new Uint32Array(0), bonePathStarts },
-  };
+  const loopCuts = rig.loopCuts === undefined ? new Uint32Array(0) : (readIds(rig.loopCuts, 2, vertexCount) ?? fail(`"${where}loopCuts" must be [[a, b], ...] of vertex ids`));
+  const mesh: ClassifiedMesh = { vertices, triangles, neighbors, classes };
+  const skeleton: Skeleton = { joints, jointKinds, jointTriangles, bones, bonePaths: new Uint32Array(0), bonePathStarts };
+  return { mesh, skeleton, loopCuts };
 }
 
 function isObject(value: unknown): value is Record<string, unknown> {

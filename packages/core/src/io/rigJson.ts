@@ -14,11 +14,11 @@ export interface RigJson {
   source: string;
   /** The outer polygon used for the CDT: `[[x, y], ...]`, not closed (last ≠ first). */
   contour: [number, number][];
-  /** Hole polygons, each `[[x, y], ...]`. */
+  /** Hole polygons honoured by the triangulation, each `[[x, y], ...]` (empty when holes are turned off). */
   holes: [number, number][][];
   /** The contour CDT that pick works on. */
   triangulation: {
-    /** `[[x, y], ...]`: the polygon's points, in the same order as `contour`. */
+    /** `[[x, y], ...]`: the polygon's points, in the same order as `contour`, then each hole's points in order. */
     vertices: [number, number][];
     /** `[[a, b, c], ...]` vertex ids, counter-clockwise on screen. */
     triangles: [number, number, number][];
@@ -39,6 +39,30 @@ export interface RigJson {
     /** Per bone, the axis vertex ids it follows from its first joint to its second (extension). */
     paths?: number[][];
   };
+  /**
+   * The user's cuts of the skeleton's loops (one per hole, from `--loop-cut`): `[[a, b], ...]`, the triangulation
+   * vertex ids of each cut chord; the pick's region flood does not cross them. Empty: pick cuts each loop where it
+   * is thinnest, away from the picked bone (extension).
+   */
+  loopCuts?: [number, number][];
+  /** The character's other pieces (with `--pieces`), largest first, each laid out as the top level (extension). */
+  pieces?: RigPieceJson[];
+  /**
+   * Pieces hung on bones of other pieces (extension): `piece` and `target` index pieces with 0 = the top level
+   * and k ≥ 1 = `pieces[k - 1]`; `bone` is a bone of the target's skeleton; `anchor` `[x, y]` the point of the bone
+   * nearest the attached piece, at rest. Posing moves the attached piece rigidly with the bone.
+   */
+  attachments?: { piece: number; target: number; bone: number; anchor: [number, number] }[];
+}
+
+/** One more piece of the character: the top level's layout, per piece. */
+export interface RigPieceJson {
+  contour: RigJson['contour'];
+  holes: RigJson['holes'];
+  triangulation: RigJson['triangulation'];
+  axis: RigJson['axis'];
+  skeleton: RigJson['skeleton'];
+  loopCuts: [number, number][];
 }
 
 /** Names of triangle classes, indexable by `TriangleClass`. */

@@ -1,13 +1,37 @@
-import type { Rig } from '../pipeline/buildRig.ts';
+import type { Rig, RigPiece } from '../pipeline/buildRig.ts';
 import { jointKindNames } from '../types.ts';
-import { triangleClassNames, type RigJson } from './rigJson.ts';
+import { triangleClassNames, type RigJson, type RigPieceJson } from './rigJson.ts';
 
 /**
  * Turns a rig into the plain `hone-rig` v1 JSON object (see `RigJson`), coordinates rounded to 1/1000 px.
  * @example JSON.stringify(rigToJson(buildRig(picture)))
  */
 export function rigToJson(rig: Rig): RigJson {
-  const { mesh, axis, skeleton } = rig;
+  const main = pieceToJson(rig);
+  const json: RigJson = {
+    format: 'hone-rig',
+    version: 1,
+    width: rig.width,
+    height: rig.height,
+    source: rig.source,
+    contour: main.contour,
+    holes: main.holes,
+    triangulation: main.triangulation,
+    axis: main.axis,
+    skeleton: main.skeleton,
+    loopCuts: main.loopCuts,
+  };
+  const others = (rig.pieces ?? []).slice(1);
+  if (others.length > 0) json.pieces = others.map(pieceToJson);
+  if (rig.attachments?.length) {
+    json.attachments = rig.attachments.map((a) => ({ piece: a.piece, target: a.target, bone: a.bone, anchor: [round(a.x), round(a.y)] }));
+  }
+  return json;
+}
+
+/** One piece (or the rig's top level) in the hone-rig layout. */
+function pieceToJson(piece: Omit<RigPiece, 'area' | 'loopCuts'> & { readonly loopCuts?: Uint32Array }): RigPieceJson {
+  const { mesh, axis, skeleton } = piece;
   const jointCount = skeleton.jointKinds.length;
   const joints: RigJson['skeleton']['joints'] = [];
   for (let j = 0; j < jointCount; j++) {
@@ -23,13 +47,8 @@ export function rigToJson(rig: Rig): RigJson {
     paths.push(Array.from(skeleton.bonePaths.subarray(skeleton.bonePathStarts[b], skeleton.bonePathStarts[b + 1])));
   }
   return {
-    format: 'hone-rig',
-    version: 1,
-    width: rig.width,
-    height: rig.height,
-    source: rig.source,
-    contour: toPoints(rig.polygon.points),
-    holes: rig.holes.map((hole) => toPoints(hole.points)),
+    contour: toPoints(piece.polygon.points),
+    holes: piece.holes.map((hole) => toPoints(hole.points)),
     triangulation: {
       vertices: toPoints(mesh.vertices),
       triangles: toTuples(mesh.triangles, 3) as [number, number, number][],
@@ -37,6 +56,7 @@ export function rigToJson(rig: Rig): RigJson {
     },
     axis: { vertices: toPoints(axis.vertices), edges: toTuples(axis.edges, 2) as [number, number][] },
     skeleton: { joints, bones: toTuples(skeleton.bones, 2) as [number, number][], paths },
+    loopCuts: toTuples(piece.loopCuts ?? new Uint32Array(0), 2) as [number, number][],
   };
 }
 

@@ -8,7 +8,9 @@ import { hasTransparency } from './hasTransparency.ts';
 import { inkForeground } from './inkForeground.ts';
 import { keepLargestPiece, type KeptPiece } from './keepLargestPiece.ts';
 import { labelComponents } from './labelComponents.ts';
-import { maskOfLargestPiece } from './maskOfLargestPiece.ts';
+import { maskOfLargestPiece, type LargestPiece } from './maskOfLargestPiece.ts';
+import { dropSpecks } from './dropSpecks.ts';
+import type { RunList } from './pushRun.ts';
 
 /** Options of `computeMask`; every field has a default. */
 export interface MaskOptions {
@@ -39,6 +41,13 @@ export interface MaskOptions {
   readonly closeRadius?: number;
   /** `'ink'`: pixels added around the filled drawing so that it holds the whole stroke, as hand-made masks do. Default drawing size / 275 (about 2 px for a 600 px drawing). */
   readonly grow?: number;
+  /**
+   * Keep every 8-connected piece at least `minPieceArea` of the largest piece's area instead of the largest
+   * piece only (`buildRig` with `pieces: true` gives each its own skeleton). Default false.
+   */
+  readonly keepPieces?: boolean;
+  /** With `keepPieces`: pieces smaller than this fraction of the largest piece are specks and dropped. Default 0.02. */
+  readonly minPieceArea?: number;
 }
 
 /** The mask found and the method that found it. */
@@ -49,7 +58,8 @@ export interface MaskResult {
 
 /**
  * Finds the character in a picture: a 0/1 mask holding exactly one 8-connected piece (the largest;
- * smaller pieces and specks are dropped). The `'alpha'` and `'background'` methods keep real holes;
+ * smaller pieces and specks are dropped), or with `keepPieces` every piece of at least `minPieceArea` of
+ * the largest (the checks for no foreground or all foreground then apply to the largest piece). The `'alpha'` and `'background'` methods keep real holes;
  * `'ink'` fills the inside of the drawn outline.
  * @throws HoneError `NO_FOREGROUND` when nothing (or less than `minArea` pixels) stands out from the
  *   background or the picture is one flat colour; `ALL_FOREGROUND` when every pixel is foreground;
@@ -75,7 +85,7 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
   const tolerance = Math.max(options.tolerance ?? 48, 4 * border.spread);
   const found = colourRuns(picture, border.r, border.g, border.b, tolerance);
   if (method === 'auto' && found.transparent > 0) return fromAlpha(picture, options);
-  const kept = maskOfLargestPiece(found, width, height);
+  const kept = keepPieces(found, width, height, options);
   const fg = kept.mask;
   if (kept.area === 0) {
     // Half-transparent everywhere: the alpha says what the subject is (here: all of it).
@@ -89,7 +99,7 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
   return check(picture, fg, kept.area, 'background', options);
 }
 
-const numericOptions = ['speckFraction', 'minArea', 'tolerance', 'paperSpread', 'inkContrast', 'inkWindow', 'closeRadius', 'grow'] as const;
+const numericOptions = ['minPieceArea', 'speckFraction', 'minArea', 'tolerance', 'paperSpread', 'inkContrast', 'inkWindow', 'closeRadius', 'grow'] as const;
 
 function checkOptions(options: MaskOptions): void {
   const method = options.method;
@@ -106,7 +116,7 @@ function checkOptions(options: MaskOptions): void {
 
 function fromAlpha(picture: Picture, options: MaskOptions): MaskResult {
   const { width, height } = picture;
-  const kept = maskOfLargestPiece(alphaRuns(picture), width, height);
+  const kept = keepPieces(alphaRuns(picture), width, height, options);
   const fg = kept.mask;
   // Line art on a transparent background: the lines are opaque, the inside is not. Fill it, as
   // the ink method would; a sprite's own holes are far smaller than the sprite and stay.
@@ -140,9 +150,35 @@ function isOutline(fg: Uint8Array, width: number, height: number, kept: KeptPiec
   return holes > kept.area;
 }
 
-/** Keeps the largest piece of `fg` and checks it. */
+/** Keeps the largest piece of `fg` (or, with `keepPieces`, every piece but specks) and checks it. */
 function finish(picture: Picture, fg: Uint8Array, method: MaskMethod, options: MaskOptions): MaskResult {
-  return check(picture, fg, keepLargestPiece(fg, picture.width, picture.height).area, method, options);
+  const { width, height } = picture;
+  if (options.keepPieces) {
+    dropSpecks(fg, width, height, options.minPieceArea ?? 0.02);
+    return check(picture, fg, largestArea(fg, width, height), method, options);
+  }
+  return check(picture, fg, keepLargestPiece(fg, width, height).area, method, options);
+}
+
+/** `maskOfLargestPiece`, or with `keepPieces` the mask of every piece but specks, sized by its largest piece. */
+function keepPieces(list: RunList, width: number, height: number, options: MaskOptions): LargestPiece {
+  const largest = maskOfLargestPiece(list, width, height);
+  if (!options.keepPieces || largest.area === 0) return largest;
+  const { runs, runCount } = list;
+  const mask = new Uint8Array(width * height);
+  for (let k = 0; k < runCount; k++) {
+    const row = runs[4 * k] * width;
+    mask.fill(1, row + runs[4 * k + 1], row + runs[4 * k + 2]);
+  }
+  dropSpecks(mask, width, height, options.minPieceArea ?? 0.02);
+  return { mask, area: largest.area, runs: largest.runs };
+}
+
+function largestArea(fg: Uint8Array, width: number, height: number): number {
+  const pieces = labelComponents(fg, width, height, 1, 8);
+  let best = 0;
+  for (let i = 0; i < pieces.count; i++) best = Math.max(best, pieces.areas[i]);
+  return best;
 }
 
 /** Checks that the kept piece of `area` pixels is neither nothing nor everything. */

@@ -20,17 +20,21 @@ import { partRegion } from './partRegion.ts';
  *    - the pivot's own triangle is not in the region: it is the hinge, and stretches when the part turns;
  *    - pivot and tip in the same triangle: the region is what lies beyond the edge that the ray from the
  *      pivot through the tip leaves that triangle by (empty when that edge is on the contour);
- *    - an empty mesh gives an empty region.
+ *    - an empty mesh gives an empty region;
+ *    - a mesh with holes: each loop of the adjacency is cut at one chord (`cuts` when not empty; by default
+ *      where the loop is thinnest away from the picked bone, see {@link partRegion}), so the region is still
+ *      one side of the pivot's triangle.
  *
  * @param skeleton The skeleton (joints in image pixels, origin top-left, y down).
  * @param mesh The contour-only classified CDT the skeleton was built on.
  * @param x Click x in image pixels.
  * @param y Click y in image pixels.
+ * @param cuts Loop cuts of a mesh with holes (`Rig.loopCuts`, `[a0, b0, ...]` chord vertex ids); absent or empty: automatic.
  * @returns The bone, pivot and tip joints, the sorted region triangle ids, and the fallback flag.
  * @throws HoneError `NO_SKELETON` when the skeleton has no bone; `BAD_COORDINATES` when x or y is not finite.
  * @example const part = pickPart(rig.skeleton, rig.mesh, 120, 85); part.triangles
  */
-export function pickPart(skeleton: Skeleton, mesh: ClassifiedMesh, x: number, y: number): PickedPart {
+export function pickPart(skeleton: Skeleton, mesh: ClassifiedMesh, x: number, y: number, cuts?: Uint32Array): PickedPart {
   if (!Number.isFinite(x) || !Number.isFinite(y)) {
     throw new HoneError('BAD_COORDINATES', `click (${x}, ${y}) is not a finite point`);
   }
@@ -56,6 +60,7 @@ export function pickPart(skeleton: Skeleton, mesh: ClassifiedMesh, x: number, y:
     joints[2 * pivotJoint + 1],
     joints[2 * tipJoint],
     joints[2 * tipJoint + 1],
+    cuts,
   );
   return { bone, pivotJoint, tipJoint, triangles, fallback };
 }

@@ -1,13 +1,12 @@
 import type { ChordalAxis, ClassifiedMesh, Contour, ContourSet, Mask, MaskMethod, Picture, Skeleton } from '../types.ts';
 import { computeMask, type MaskOptions } from '../mask/computeMask.ts';
 import { traceContours } from '../contour/traceContours.ts';
-import { simplifyContour } from '../polygon/simplifyContour.ts';
 import { strokeToContour } from '../stroke/strokeToContour.ts';
-import { triangulatePolygon } from '../triangulate/triangulatePolygon.ts';
-import { classifyTriangles } from '../triangulate/classifyTriangles.ts';
-import { extractChordalAxis } from '../axis/extractChordalAxis.ts';
-import { buildSkeleton, type SkeletonOptions } from '../skeleton/buildSkeleton.ts';
+import type { SkeletonOptions } from '../skeleton/buildSkeleton.ts';
 import { HoneError } from '../errors.ts';
+import { rigPiece } from './rigPiece.ts';
+import { splitPieces } from './splitPieces.ts';
+import type { PieceAttachment } from './attachPiece.ts';
 
 /** Options for the whole pipeline, merged over complete defaults. */
 export interface RigOptions {
@@ -19,6 +18,48 @@ export interface RigOptions {
   readonly skeleton?: SkeletonOptions;
   /** Largest picture accepted, in pixels (width × height). Default 4096 × 4096. */
   readonly maxPixels?: number;
+  /**
+   * Honour the shape's holes: the CDT leaves them empty, so the axis and the skeleton go round each hole (a
+   * loop, cut for picking where it is thinnest: `findLoopCuts`), and a hand on the hip is not fused to the body
+   * through triangles that are not in the picture. Default false, for now: the deformation side (`refineMesh`,
+   * which takes the CDT's vertices as one ring, and `buildBoneHierarchy`, which needs a tree) does not handle
+   * holes yet, so smooth posing, IK, ARAP, animation and export would fail on pictures with holes; the paper's
+   * pick and rigid turn (`pickPart`, `rotatePart`, `hone rig` / `pick` / `pose --at --rotate`) work with holes.
+   * With false the CDT is the paper's outer-contour-only one, exactly as before.
+   */
+  readonly holes?: boolean;
+  /** Smallest hole honoured, in square pixels of its simplified polygon; smaller ones are filled. Default 3 (one-pixel holes are noise). */
+  readonly minHoleArea?: number;
+  /** Where to cut the skeleton's loops for picking: points `[x0, y0, ...]` in image pixels, one per loop (see `findLoopCuts`). Default: where each loop is thinnest. */
+  readonly loopCuts?: Float64Array;
+  /**
+   * Keep every piece of the picture at least `minPieceArea` of the largest one, each with its own contour,
+   * CDT, axis and skeleton (`Rig.pieces`). Default false: the main (largest) piece only, as the paper's one
+   * character; the rig's top-level fields are the main piece either way.
+   */
+  readonly pieces?: boolean;
+  /** With `pieces`: pieces smaller than this fraction of the largest piece's area are specks and dropped. Default 0.02. */
+  readonly minPieceArea?: number;
+}
+
+/** One separate piece of the character (the main body, a detached hat or sword), all in image pixels. */
+export interface RigPiece {
+  /** The traced contours (outer and holes) before simplification. */
+  readonly contours: ContourSet;
+  /** The outer polygon used for the CDT (simplified and resampled). */
+  readonly polygon: Contour;
+  /** The hole polygons honoured by the CDT (simplified); their points follow the polygon's in `mesh.vertices`. */
+  readonly holes: readonly Contour[];
+  /** The contour CDT with Teddy's triangle classes. */
+  readonly mesh: ClassifiedMesh;
+  /** Teddy's chordal axis after pruning (one cycle per hole). */
+  readonly axis: ChordalAxis;
+  /** The skeleton (one loop per hole). */
+  readonly skeleton: Skeleton;
+  /** The user's loop cuts (from `RigOptions.loopCuts`): `[a0, b0, ...]` mesh vertex ids of chords (`findLoopCuts`); empty: picking cuts each loop itself. */
+  readonly loopCuts: Uint32Array;
+  /** The piece's area in square pixels (polygon minus holes). */
+  readonly area: number;
 }
 
 /** Everything the pipeline found for one character, all in image pixels (origin top-left, y down). */
@@ -29,20 +70,26 @@ export interface Rig {
   readonly height: number;
   /** How the foreground was found; `'stroke'` when the input was a drawn outline. */
   readonly source: MaskMethod | 'stroke';
-  /** The foreground mask the contours were traced from; absent for a drawn stroke. */
+  /** The foreground mask of the main piece the contours were traced from; absent for a drawn stroke. */
   readonly mask?: Mask;
   /** The traced contours (outer and holes) before simplification. */
   readonly contours: ContourSet;
   /** The outer polygon used for the CDT (simplified and resampled). */
   readonly polygon: Contour;
-  /** The hole polygons (simplified), kept as data. */
+  /** The hole polygons honoured by the CDT (simplified): empty unless `holes: true`. */
   readonly holes: readonly Contour[];
-  /** The contour-only CDT with Teddy's triangle classes: the mesh that pick works on. */
+  /** The contour-only CDT with Teddy's triangle classes: the mesh that pick works on. Vertices: the polygon's points, then each hole's. */
   readonly mesh: ClassifiedMesh;
   /** Teddy's chordal axis after pruning. */
   readonly axis: ChordalAxis;
-  /** The skeleton: end, branch and bend joints joined by straight bones. */
+  /** The skeleton: end, branch and bend joints joined by straight bones; a loop round each hole. */
   readonly skeleton: Skeleton;
+  /** The user's cuts of the skeleton's loops: `[a0, b0, ...]` mesh vertex ids of chords; pass to `pickPart`. Empty (the default): `pickPart` cuts each loop where it is thinnest away from the picked bone. */
+  readonly loopCuts: Uint32Array;
+  /** Every piece, largest first; `pieces[0]` is the main piece (the top-level fields above). One entry unless `pieces` was asked. */
+  readonly pieces: readonly RigPiece[];
+  /** Pieces attached to bones of other pieces (`attachPiece`); empty as built. */
+  readonly attachments: readonly PieceAttachment[];
 }
 
 /** Stage timings in milliseconds, filled in by `buildRig` when given. */
@@ -58,7 +105,7 @@ export interface RigTimings {
 export const defaultMaxPixels = 4096 * 4096;
 
 /**
- * Runs the paper's pipeline on a picture: mask → contour → polygon → CDT → chordal axis → skeleton.
+ * Runs the paper's pipeline on a picture: mask → contour → polygon → CDT → chordal axis → skeleton, per piece.
  * @throws HoneError `PICTURE_TOO_LARGE`, `NO_FOREGROUND`, `ALL_FOREGROUND`, `TRIANGULATION_FAILED`.
  * @example const rig = buildRig({ width, height, data }); rig.skeleton.joints
  */
@@ -71,10 +118,16 @@ export function buildRig(picture: Picture, options: RigOptions = {}, timings?: R
     );
   }
   let t = now();
-  const { mask, method } = computeMask(picture, options.mask);
+  const maskOptions: MaskOptions = options.pieces ? { ...options.mask, keepPieces: true, minPieceArea: options.minPieceArea ?? options.mask?.minPieceArea } : (options.mask ?? {});
+  const { mask, method } = computeMask(picture, maskOptions);
   t = lap(timings, 'mask', t);
-  const contours = traceContours(mask);
-  return { ...finishRig(picture.width, picture.height, method, contours, options, timings, t), mask };
+  if (!options.pieces) {
+    const main = rigPiece(traceContours(mask), options, timings, t);
+    return rigOf(picture.width, picture.height, method, [main], mask);
+  }
+  const masks = splitPieces(mask);
+  const pieces = masks.map((pieceMask, i) => rigPiece(traceContours(pieceMask), options, i === 0 ? timings : undefined, t));
+  return rigOf(picture.width, picture.height, method, pieces, masks[0]);
 }
 
 /**
@@ -91,33 +144,16 @@ export function buildRigFromStroke(
   options: RigOptions = {},
   timings?: RigTimings,
 ): Rig {
-  let t = now();
+  const t = now();
   const outer = strokeToContour(points);
-  const contours: ContourSet = { outer, holes: [] };
-  return finishRig(width, height, 'stroke', contours, options, timings, t);
+  return rigOf(width, height, 'stroke', [rigPiece({ outer, holes: [] }, options, timings, t)], undefined);
 }
 
-function finishRig(
-  width: number,
-  height: number,
-  source: Rig['source'],
-  contours: ContourSet,
-  options: RigOptions,
-  timings: RigTimings | undefined,
-  t: number,
-): Rig {
-  const detail = options.detail ?? 0.5;
-  const polygon = simplifyContour(contours.outer, { detail });
-  const holes = contours.holes.map((hole) => simplifyContour(hole, { detail }));
-  t = lap(timings, 'contour', t);
-  // The paper triangulates the outer contour only; holes are kept as data (issue 6 honours them).
-  const mesh = classifyTriangles(triangulatePolygon(polygon));
-  t = lap(timings, 'triangulate', t);
-  const axis = extractChordalAxis(mesh);
-  t = lap(timings, 'axis', t);
-  const skeleton = buildSkeleton(axis, mesh, options.skeleton);
-  lap(timings, 'skeleton', t);
-  return { width, height, source, contours, polygon, holes, mesh, axis, skeleton };
+function rigOf(width: number, height: number, source: Rig['source'], pieces: RigPiece[], mask: Mask | undefined): Rig {
+  const main = pieces[0];
+  const { contours, polygon, holes, mesh, axis, skeleton, loopCuts } = main;
+  const rig: Rig = { width, height, source, contours, polygon, holes, mesh, axis, skeleton, loopCuts, pieces, attachments: [] };
+  return mask ? { ...rig, mask } : rig;
 }
 
 function now(): number {

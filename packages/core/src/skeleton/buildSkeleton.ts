@@ -63,8 +63,11 @@ export const defaultSkeletonOptions: Required<SkeletonOptions> = {
  * Beyond the paper: terminal branches that are not significant are pruned first, iteratively from the leaves
  * (`pruneBranches`: the reach and area tests of `SkeletonOptions`), a branch point left with two branches then
  * joins them into one; bones whose axis bends strongly are split by bend joints (`bendJoints`, `findBends`).
- * The result is connected, and acyclic when the axis is (a polygon without holes); an axis ring with nothing
- * attached gets bend joints to break it into bones. An axis of one vertex (a blob) gets one bone along the shape's
+ * The result is connected, and acyclic when the axis is (a polygon without holes). With holes the axis has a
+ * cycle round each hole and so has the skeleton (a loop of bones; `pickPart` cuts it where it is thinnest): an
+ * axis ring with nothing attached gets bend joints to break it into three bones, and two branches joining the
+ * same two branch points (both sides of a hole) get at least one bend joint each, so that no bone joins the same
+ * two joints as another. An axis of one vertex (a blob) gets one bone along the shape's
  * principal axis (`blobSkeleton`); only the axis's largest connected component is used.
  *
  * Where joints sit, so that they move with the picture (translated, turned, scaled, resampled) rather than with
@@ -147,9 +150,12 @@ function assemble(
 ): Skeleton {
   const draft: Draft = { joints: [], kinds: [], triangles: [], bones: [], paths: [], starts: [0], nodeJoint: new Map() };
   const bendSettings: BendSettings = settings.bendJoints ? settings : { ...settings, maxBendsPerBone: 0 };
+  const pairs = new Map<string, number>();
+  const pairOf = (path: readonly number[]) => `${Math.min(path[0], path[path.length - 1])},${Math.max(path[0], path[path.length - 1])}`;
+  for (const branch of branches) pairs.set(pairOf(branch.path), (pairs.get(pairOf(branch.path)) ?? 0) + 1);
   for (const branch of branches) {
     const { path } = branch;
-    const splits = splitsOf(axis, path, bendSettings);
+    const splits = splitsOf(axis, path, bendSettings, (pairs.get(pairOf(path)) ?? 0) > 1);
     let from = nodeJointOf(draft, axis, path, 0, degree, settings, meshInfo);
     let previous = 0;
     for (const split of [...splits, path.length - 1]) {
@@ -174,10 +180,15 @@ function assemble(
   };
 }
 
-/** Bend splits of a branch; a loop always gets two, at thirds of its length when bends give fewer. */
-function splitsOf(axis: ChordalAxis, path: readonly number[], settings: BendSettings): number[] {
+/**
+ * Bend splits of a branch; a loop always gets two, at thirds of its length when bends give fewer. A branch
+ * parallel to another (two branches joining the same two nodes: both sides of a hole) gets at least one, at
+ * its middle, so that the two sides are distinct bones that follow the shape rather than one chord across the hole.
+ */
+function splitsOf(axis: ChordalAxis, path: readonly number[], settings: BendSettings, parallel: boolean): number[] {
   const loop = path[0] === path[path.length - 1];
-  const splits = findBends(axis, path, loop ? { ...settings, maxBendsPerBone: Math.max(2, settings.maxBendsPerBone) } : settings);
+  const splits = findBends(axis, path, loop ? { ...settings, maxBendsPerBone: Math.max(2, settings.maxBendsPerBone) } : parallel ? { ...settings, maxBendsPerBone: Math.max(1, settings.maxBendsPerBone) } : settings);
+  if (parallel && !loop && splits.length === 0 && path.length >= 3) return [path.length >> 1];
   if (!loop || splits.length >= 2) return splits;
   const last = path.length - 1;
   return [Math.max(1, Math.round(last / 3)), Math.min(last - 1, Math.max(2, Math.round((2 * last) / 3)))];

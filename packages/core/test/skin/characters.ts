@@ -20,7 +20,7 @@ export const characterNames: readonly string[] = [...drawingNames, ...kenneyName
 
 export async function loadCharacter(name: string): Promise<Character> {
   const picture = await loadPicture(name.startsWith('char') ? drawingPath(name, 'texture.png') : kenneyPath(name));
-  const rig = buildRig(picture);
+  const rig = buildRig(picture, { holes: false });
   const mesh = refineMesh(rig.mesh);
   const hierarchy = buildBoneHierarchy(rig.skeleton);
   const weights = computeSkinWeights(mesh, rig.mesh, rig.skeleton, hierarchy);

@@ -43,8 +43,11 @@ export class Editor {
   selectedJoint: number | null = null;
   /** The deformation vertex held in an ARAP drag. */
   arapHandle: number | null = null;
-  /** Smooth skinning (default) or the paper's rigid regions. */
-  deformMode: DeformMode = 'smooth';
+  /**
+   * The paper's rigid regions (default: each part follows its bone exactly) or smooth skinning (blended
+   * joints; core's weights still let long limbs lag behind their bones, so it is opt-in for now).
+   */
+  deformMode: DeformMode = 'rigid';
   /** How near (image pixels) the pointer must be to a joint or pin to grab it; the page sets it from its zoom. */
   grabRadius = 12;
   stroke: readonly number[] | null = null;

@@ -1,0 +1,89 @@
+// The CLI's hole and piece flags: --holes / --no-holes, --loop-cut, --pieces; the hone-rig contract still holds.
+import { describe, expect, it, beforeAll } from 'vitest';
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { checkTriMesh, rigFromJson, type RigJson } from '@hone/core';
+import { paintShapes } from '../../core/test/helpers/paintShapes.ts';
+import { kenneyPath } from '../../core/test/helpers/loadPicture.ts';
+import { hone, temporaryFolder, writePng } from './cliHarness.ts';
+
+const sprite = kenneyPath('player_walk1'); // its arm closes a loop: one hole
+let folder: string;
+let blobs: string;
+
+beforeAll(async () => {
+  folder = temporaryFolder();
+  const picture = paintShapes({ width: 200, height: 200, capsules: [[60, 40, 60, 160, 25], [150, 60, 150, 140, 12], [180, 185, 180, 185, 2]] });
+  blobs = await writePng(folder, 'blobs.png', picture);
+});
+
+async function rigJson(...args: string[]): Promise<RigJson> {
+  const result = await hone('rig', ...args);
+  expect(result.stderr).toBe('');
+  expect(result.code).toBe(0);
+  return JSON.parse(result.stdout) as RigJson;
+}
+
+describe('hone rig --holes', () => {
+  it('by default (or --no-holes) the CDT is the outer contour only, as the contract always said', async () => {
+    for (const json of [await rigJson(sprite), await rigJson(sprite, '--no-holes')]) {
+      expect(json.holes).toEqual([]);
+      expect(json.triangulation.vertices).toEqual(json.contour);
+      expect(json.triangulation.triangles).toHaveLength(json.contour.length - 2);
+      expect(json.loopCuts).toEqual([]);
+    }
+  });
+
+  it('--holes: holes lists the hole used, its points follow the contour in the vertices, one more cycle', async () => {
+    const json = await rigJson(sprite, '--holes');
+    expect(json.holes).toHaveLength(1);
+    expect(json.triangulation.vertices).toEqual([...json.contour, ...json.holes[0]]);
+    expect(json.triangulation.triangles).toHaveLength(json.triangulation.vertices.length - 2 + 2);
+    const loaded = rigFromJson(json);
+    const ring = (points: [number, number][]) => ({ points: Float64Array.from(points.flat()) });
+    expect(checkTriMesh(loaded.mesh, ring(json.contour), json.holes.map(ring))).toEqual([]);
+    // pick reads it back and picks.
+    const path = join(folder, 'holes.rig.json');
+    expect((await hone('rig', sprite, '--holes', '-o', path)).code).toBe(0);
+    const end = json.skeleton.joints.find((j) => j.kind === 'end')!;
+    const picked = await hone('pick', path, '--at', `${end.x},${end.y}`);
+    expect(picked.code).toBe(0);
+    expect(JSON.parse(picked.stdout).triangles.length).toBeGreaterThan(0);
+  });
+
+  it('--loop-cut X,Y records the cut chord; --holes with --no-holes is refused', async () => {
+    const json = await rigJson(sprite, '--holes', '--loop-cut', '19,80');
+    expect(json.loopCuts).toHaveLength(1);
+    for (const id of json.loopCuts![0]) expect(id).toBeLessThan(json.triangulation.vertices.length);
+    const both = await hone('rig', sprite, '--holes', '--no-holes');
+    expect(both.code).not.toBe(0);
+    expect(both.stderr).toMatch(/--holes or --no-holes/);
+  });
+
+  it('pose --holes turns a part and writes the picture', async () => {
+    const out = join(folder, 'posed.png');
+    const json = await rigJson(sprite, '--holes');
+    const end = json.skeleton.joints.find((j) => j.kind === 'end')!;
+    const result = await hone('pose', sprite, '--holes', '--at', `${end.x},${end.y}`, '--rotate', '20', '-o', out);
+    expect(result).toMatchObject({ code: 0, stderr: '' });
+    expect(existsSync(out)).toBe(true);
+  });
+});
+
+describe('hone rig --pieces', () => {
+  it('without it: the main piece only, no `pieces` field; with it: the other piece under `pieces`, the speck dropped', async () => {
+    const plain = await rigJson(blobs);
+    expect(plain.pieces).toBeUndefined();
+    const json = await rigJson(blobs, '--pieces');
+    for (const key of ['contour', 'holes', 'triangulation', 'axis', 'skeleton'] as const) expect(json[key]).toEqual(plain[key]);
+    expect(json.pieces).toHaveLength(1);
+    expect(json.pieces![0].skeleton.bones.length).toBeGreaterThan(0);
+    for (const [x] of json.pieces![0].contour) expect(x).toBeGreaterThan(120);
+    expect(rigFromJson(json).pieces).toHaveLength(2);
+    // A smaller speck threshold keeps the speck too.
+    expect((await rigJson(blobs, '--pieces', '--min-piece-area', '0')).pieces).toHaveLength(2);
+    const bad = await hone('rig', blobs, '--pieces', '--min-piece-area', '2');
+    expect(bad.code).not.toBe(0);
+    expect(readFileSync(blobs).length).toBeGreaterThan(0);
+  });
+});
