@@ -115,7 +115,8 @@ describe('deformation', () => {
     const after = await shotWithout();
     const handC = await toClient(joints[hand]);
     const farC = await toClient(far);
-    expect(boxDifference(before, after, handC.x, handC.y, 10)).toBeGreaterThan(8);
+    // The end joint sits at the hand's centre, which in a line drawing is paper-coloured: compare a box that takes in its outline.
+    expect(boxDifference(before, after, handC.x, handC.y, 24)).toBeGreaterThan(8);
     expect(boxDifference(before, after, farC.x, farC.y, 10)).toBeLessThan(1);
     await layers(['contour', 'skeleton']);
     await away();
@@ -145,7 +146,8 @@ describe('deformation', () => {
     const after = await shotWithout();
     const handC = await toClient(joints[hand]);
     const farC = await toClient(far);
-    expect(boxDifference(before, after, handC.x, handC.y, 10)).toBeGreaterThan(8);
+    // The end joint sits at the hand's centre, which in a line drawing is paper-coloured: compare a box that takes in its outline.
+    expect(boxDifference(before, after, handC.x, handC.y, 24)).toBeGreaterThan(8);
     expect(boxDifference(before, after, farC.x, farC.y, 10)).toBeLessThan(1);
     await layers(['contour', 'skeleton']);
     await page.mouse.move(...Object.values(await toClient(now[hand])) as [number, number]);
