@@ -32,7 +32,7 @@ describe('hone rig', () => {
     // The JSON reads back into a mesh and skeleton that pass the shipped invariant checks.
     const loaded = rigFromJson(rig);
     expect(checkTriMesh(loaded.mesh)).toEqual([]);
-    expect(checkSkeleton({ ...loaded.skeleton, bonePaths: new Uint32Array(0) }).filter((p) => !p.includes('path'))).toEqual([]);
+    expect(checkSkeleton(loaded.skeleton)).toEqual([]);
   });
 
   it('prints to stdout without -o, and reads a stroke file', async () => {

@@ -69,11 +69,26 @@ function readPiece(rig: Record<string, unknown>, where: string, fail: (why: stri
       : locateTriangle(vertices, triangles, joints[2 * j], joints[2 * j + 1]);
   });
   const bones = readIds(skeletonValue.bones, 2, jointList.length) ?? fail(`"${where}skeleton.bones" must be [[i, j], ...] of joint ids`);
-  const bonePathStarts = new Uint32Array(bones.length / 2 + 1);
+  const { bonePaths, bonePathStarts } = readPaths(skeletonValue.paths, bones.length / 2) ?? fail(`"${where}skeleton.paths" must hold one list of axis vertex ids per bone`);
   const loopCuts = rig.loopCuts === undefined ? new Uint32Array(0) : (readIds(rig.loopCuts, 2, vertexCount) ?? fail(`"${where}loopCuts" must be [[a, b], ...] of vertex ids`));
   const mesh: ClassifiedMesh = { vertices, triangles, neighbors, classes };
-  const skeleton: Skeleton = { joints, jointKinds, jointTriangles, bones, bonePaths: new Uint32Array(0), bonePathStarts };
+  const skeleton: Skeleton = { joints, jointKinds, jointTriangles, bones, bonePaths, bonePathStarts };
   return { mesh, skeleton, loopCuts };
+}
+
+/** Reads the optional per-bone axis paths; absent paths give every bone an empty one. */
+function readPaths(value: unknown, boneCount: number): { bonePaths: Uint32Array; bonePathStarts: Uint32Array } | undefined {
+  const bonePathStarts = new Uint32Array(boneCount + 1);
+  if (value === undefined) return { bonePaths: new Uint32Array(0), bonePathStarts };
+  if (!Array.isArray(value) || value.length !== boneCount) return undefined;
+  const ids: number[] = [];
+  for (let b = 0; b < boneCount; b++) {
+    const path = value[b];
+    if (!Array.isArray(path) || !path.every((id) => Number.isInteger(id) && id >= 0)) return undefined;
+    ids.push(...(path as number[]));
+    bonePathStarts[b + 1] = ids.length;
+  }
+  return { bonePaths: Uint32Array.from(ids), bonePathStarts };
 }
 
 function isObject(value: unknown): value is Record<string, unknown> {
