@@ -1,12 +1,11 @@
 // Animation, projects and exports in the editor, in Debian's Chromium: presets, keys, scrubbing, onion skin,
 // save / open / autosave, a damaged project, GIF export and Cancel.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
-import type { ViteDevServer } from 'vite';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import type { Page } from 'playwright-core';
+import { readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import sharp from 'sharp';
-import { launchBrowser, openEditor, startServer, waitReady, webDir } from './harness.ts';
+import { editorSession, screenshotsDir, waitReady } from './harness.ts';
 import { shoot, type Shot } from './pixels.ts';
 
 type P = { x: number; y: number };
@@ -26,9 +25,7 @@ type Hone = {
 };
 declare const window: Window & { __hone: Hone };
 
-const screenshots = resolve(webDir, '../../docs/screenshots');
-let server: ViteDevServer;
-let browser: Browser;
+const screenshots = screenshotsDir;
 let page: Page;
 let savedText = '';
 const errors: string[] = [];
@@ -76,18 +73,11 @@ async function clickTimeline(t: number, row = -1) {
   await page.mouse.click(p.x, p.y);
 }
 
+const session = editorSession(errors);
 beforeAll(async () => {
-  mkdirSync(screenshots, { recursive: true });
-  ({ server } = await startServer());
-  browser = await launchBrowser();
-  page = await openEditor(browser, server.resolvedUrls!.local[0], errors);
-  await waitReady(page, 60_000);
+  page = await session.start();
 });
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+afterAll(() => session.stop());
 
 describe('animation in the editor', () => {
   it('the wave preset plays: the pose changes over time, in state and in pixels', async () => {

@@ -1,10 +1,9 @@
 // Deformation in the editor, in Debian's Chromium: FK over the bone hierarchy (smooth skinning), IK, ARAP.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
-import type { ViteDevServer } from 'vite';
-import { mkdirSync, writeFileSync } from 'node:fs';
+import type { Page } from 'playwright-core';
+import { writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { launchBrowser, openEditor, startServer, waitReady, webDir } from './harness.ts';
+import { editorSession, screenshotsDir } from './harness.ts';
 import { boxDifference, shoot } from './pixels.ts';
 
 type P = { x: number; y: number };
@@ -22,9 +21,7 @@ type Hone = {
 };
 declare const window: Window & { __hone: Hone };
 
-const screenshots = resolve(webDir, '../../docs/screenshots');
-let server: ViteDevServer;
-let browser: Browser;
+const screenshots = screenshotsDir;
 let page: Page;
 const errors: string[] = [];
 const hone = <K extends keyof Hone>(key: K) => page.evaluate((k) => JSON.parse(JSON.stringify(window.__hone[k as keyof Hone] ?? null)), key) as Promise<Hone[K]>;
@@ -71,18 +68,11 @@ async function shotWithout() {
   return shoot(page);
 }
 
+const session = editorSession(errors);
 beforeAll(async () => {
-  mkdirSync(screenshots, { recursive: true });
-  ({ server } = await startServer());
-  browser = await launchBrowser();
-  page = await openEditor(browser, server.resolvedUrls!.local[0], errors);
-  await waitReady(page, 60_000);
+  page = await session.start();
 });
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+afterAll(() => session.stop());
 
 describe('deformation', () => {
   it('FK: turning the upper arm carries the forearm and the hand', async () => {

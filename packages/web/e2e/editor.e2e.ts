@@ -1,11 +1,10 @@
 // The newcomer's path through the editor, in Debian's Chromium: sample, pose, undo/redo, open, draw, failures.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Browser, Page } from 'playwright-core';
-import type { ViteDevServer } from 'vite';
-import { mkdirSync, readdirSync, writeFileSync } from 'node:fs';
+import type { Page } from 'playwright-core';
+import { readdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import sharp from 'sharp';
-import { dataDir, launchBrowser, openEditor, startServer, waitReady, webDir } from './harness.ts';
+import { dataDir, editorSession, screenshotsDir } from './harness.ts';
 import { boxDifference, pixel, shoot } from './pixels.ts';
 
 type Hone = {
@@ -25,9 +24,7 @@ type Hone = {
 };
 declare const window: Window & { __hone: Hone };
 
-const screenshots = resolve(webDir, '../../docs/screenshots');
-let server: ViteDevServer;
-let browser: Browser;
+const screenshots = screenshotsDir;
 let page: Page;
 const errors: string[] = [];
 const toClient = (p: { x: number; y: number }) => page.evaluate((q) => window.__hone.toClient(q.x, q.y), { x: p.x, y: p.y });
@@ -70,18 +67,11 @@ async function away() {
   await frame();
 }
 
+const session = editorSession(errors);
 beforeAll(async () => {
-  mkdirSync(screenshots, { recursive: true });
-  ({ server } = await startServer());
-  browser = await launchBrowser();
-  page = await openEditor(browser, server.resolvedUrls!.local[0], errors);
-  await waitReady(page, 60_000);
+  page = await session.start();
 });
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+afterAll(() => session.stop());
 
 describe('the newcomer’s path', () => {
   it('opens on the bundled sample with its skeleton drawn', async () => {

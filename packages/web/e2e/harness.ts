@@ -4,9 +4,13 @@ import { chromium, type Browser, type Page } from 'playwright-core';
 import { execFileSync } from 'node:child_process';
 import { createServer as netServer } from 'node:net';
 import { fileURLToPath } from 'node:url';
+import { mkdirSync } from 'node:fs';
+import { resolve } from 'node:path';
 
 export const webDir = fileURLToPath(new URL('..', import.meta.url));
 export const dataDir = fileURLToPath(new URL('../../../../shared/data/', import.meta.url));
+/** Where the end-to-end tests write the screenshots the docs show. */
+export const screenshotsDir = resolve(webDir, '../../docs/screenshots');
 
 /** A free TCP port on 127.0.0.1. */
 export function freePort(): Promise<number> {
@@ -61,4 +65,27 @@ export async function waitReady(page: Page, timeout = 30_000): Promise<void> {
     const h = (window as unknown as { __hone?: { ready: boolean; busy: boolean } }).__hone;
     return h && h.ready && !h.busy;
   }, undefined, { timeout });
+}
+
+/**
+ * One end-to-end file's editor: `start` makes the screenshot folder, starts the dev server and the browser,
+ * opens the editor (console errors into `errors`) and waits for its rig; `stop` closes whatever was started.
+ */
+export function editorSession(errors: string[]): { start(): Promise<Page>; stop(): Promise<void> } {
+  let server: ViteDevServer | undefined;
+  let browser: Browser | undefined;
+  return {
+    async start() {
+      mkdirSync(screenshotsDir, { recursive: true });
+      ({ server } = await startServer());
+      browser = await launchBrowser();
+      const page = await openEditor(browser, server.resolvedUrls!.local[0], errors);
+      await waitReady(page, 60_000);
+      return page;
+    },
+    async stop() {
+      await browser?.close();
+      await server?.close();
+    },
+  };
 }

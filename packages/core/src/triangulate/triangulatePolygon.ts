@@ -2,6 +2,8 @@ import Delaunator from 'delaunator';
 import Constrainautor from '@kninnug/constrainautor';
 import type { Contour, TriMesh } from '../types.ts';
 import { HoneError } from '../errors.ts';
+import { floodTriangles } from './floodTriangles.ts';
+import { compactTriangles } from './compactTriangles.ts';
 
 /**
  * Constrained Delaunay triangulation of a simple polygon, optionally with holes, with the polygon's and
@@ -26,17 +28,19 @@ import { HoneError } from '../errors.ts';
  * @example const mesh = triangulatePolygon({ points: new Float64Array([0, 0, 4, 0, 4, 3, 0, 3]) }); // 2 triangles
  */
 export function triangulatePolygon(polygon: Contour, holes: readonly Contour[] = []): TriMesh {
-  if (holes.length > 0) return triangulateWithHoles(polygon, holes);
-  const coords = polygon.points;
-  const n = coords.length >> 1;
-  checkInput(coords, n);
+  // Without holes this is the one-ring case of the same steps (ring links i → i + 1 mod n).
+  const rings = joinRings(polygon, holes);
+  const { coords, next } = rings;
   const del = new Delaunator(coords);
   if (del.triangles.length === 0) {
-    throw new HoneError('TRIANGULATION_FAILED', `all ${n} polygon points are collinear: the polygon has no area`);
+    const count = holes.length === 0 ? ` ${next.length}` : '';
+    throw new HoneError('TRIANGULATION_FAILED', `all${count} polygon points are collinear: the polygon has no area`);
   }
-  constrainContour(del, n);
-  const inside = floodInside(del.triangles, del.halfedges, n, polygonSignedArea(coords, n) < 0);
-  return compactMesh(coords, del.triangles, del.halfedges, inside, n);
+  constrainRings(del, polygon, holes, next);
+  const wall = ringEdgeMask(del.triangles, next);
+  const side = seedInside(del.triangles, wall, rings);
+  if (!floodTriangles(del.halfedges, wall, side)) throw notSimple();
+  return compactTriangles(coords, del.triangles, del.halfedges, wall, side, 1);
 }
 
 function checkInput(coords: Float64Array, n: number): void {
@@ -50,19 +54,19 @@ function checkInput(coords: Float64Array, n: number): void {
   }
 }
 
-/** Constrains every edge i → i + 1 (mod n); turns Constrainautor's exceptions into our error. */
-function constrainContour(del: Delaunator<ArrayLike<number>>, n: number): void {
-  let i = 0;
+/** Constrains every ring edge v → next[v]; turns Constrainautor's exceptions into our error. */
+function constrainRings(del: Delaunator<ArrayLike<number>>, polygon: Contour, holes: readonly Contour[], next: Int32Array): void {
+  let v = 0;
   try {
     const con = new Constrainautor(del);
-    for (; i < n; i++) con.constrainOne(i, i + 1 === n ? 0 : i + 1);
+    for (; v < next.length; v++) con.constrainOne(v, next[v]);
     // No exact `delaunify` pass afterwards: delaunator's in-circle test is floating-point, so on
     // near-cocircular points (sampled arcs) an edge may be Delaunay only up to rounding. An exact pass
     // costs 0.3–0.9 ms on 500–1000 points (exact arithmetic on cocircular runs) and changes nothing
     // that matters to the chordal axis.
   } catch (error) {
     const why = error instanceof Error ? error.message : String(error);
-    throw new HoneError('TRIANGULATION_FAILED', `cannot constrain polygon edge ${i}–${(i + 1) % n}: ${explain(why)}`);
+    throw new HoneError('TRIANGULATION_FAILED', `cannot constrain ${ringName(polygon, holes, v)} edge ${v}–${next[v]}: ${explain(why)}`);
   }
 }
 
@@ -73,76 +77,8 @@ function explain(message: string): string {
   return `the polygon is not simple (${message})`;
 }
 
-/** True when the half-edge e joins two consecutive polygon points (in either direction). */
-function isContourEdge(triangles: Uint32Array, e: number, n: number): boolean {
-  const a = triangles[e];
-  const b = triangles[e % 3 === 2 ? e - 2 : e + 1];
-  const d = b - a;
-  return d === 1 || d === -1 || d === n - 1 || d === 1 - n;
-}
-
-/**
- * Marks the triangles inside the polygon (1) and outside it (2).
- *
- * Delaunator's triangles lie on the right of their half-edges in raw y-down coordinates (math sense),
- * so the triangle holding the half-edge i → i + 1 is inside exactly when the polygon's signed area is
- * negative (`forwardInside`). Seeds are those triangles; the flood never crosses a contour edge.
- */
-function floodInside(triangles: Uint32Array, halfedges: Int32Array, n: number, forwardInside: boolean): Uint8Array {
-  const count = triangles.length / 3;
-  const side = new Uint8Array(count);
-  const stack = new Int32Array(count);
-  let top = 0;
-  for (let e = 0; e < triangles.length; e++) {
-    if (!isContourEdge(triangles, e, n)) continue;
-    const a = triangles[e];
-    const forward = triangles[e % 3 === 2 ? e - 2 : e + 1] === (a + 1 === n ? 0 : a + 1);
-    const t = (e / 3) | 0;
-    const mark = forward === forwardInside ? 1 : 2;
-    if (side[t] !== 0 && side[t] !== mark) throw notSimple();
-    if (side[t] === 0 && mark === 1) stack[top++] = t;
-    side[t] = mark;
-  }
-  while (top > 0) {
-    const t = stack[--top];
-    for (let k = 0; k < 3; k++) {
-      const e = 3 * t + k;
-      const twin = halfedges[e];
-      if (twin < 0 || isContourEdge(triangles, e, n)) continue;
-      const u = (twin / 3) | 0;
-      if (side[u] === 2) throw notSimple();
-      if (side[u] === 0) {
-        side[u] = 1;
-        stack[top++] = u;
-      }
-    }
-  }
-  return side;
-}
-
 function notSimple(): HoneError {
   return new HoneError('TRIANGULATION_FAILED', 'the polygon is not simple: its inside and outside meet across a non-contour edge');
-}
-
-/** Copies the inside triangles into a fresh TriMesh, renumbering them and their neighbours. */
-function compactMesh(coords: Float64Array, triangles: Uint32Array, halfedges: Int32Array, side: Uint8Array, n: number): TriMesh {
-  const count = side.length;
-  const newId = new Int32Array(count);
-  let kept = 0;
-  for (let t = 0; t < count; t++) newId[t] = side[t] === 1 ? kept++ : -1;
-  const outTriangles = new Uint32Array(3 * kept);
-  const outNeighbors = new Int32Array(3 * kept);
-  for (let t = 0; t < count; t++) {
-    const id = newId[t];
-    if (id < 0) continue;
-    for (let k = 0; k < 3; k++) {
-      const e = 3 * t + k;
-      outTriangles[3 * id + k] = triangles[e];
-      const twin = halfedges[e];
-      outNeighbors[3 * id + k] = twin < 0 || isContourEdge(triangles, e, n) ? -1 : newId[(twin / 3) | 0];
-    }
-  }
-  return { vertices: coords.slice(), triangles: outTriangles, neighbors: outNeighbors };
 }
 
 function polygonSignedArea(coords: Float64Array, n: number): number {
@@ -162,24 +98,6 @@ interface Rings {
   readonly forwardInside: Uint8Array;
 }
 
-/** The hole case of `triangulatePolygon`: all rings constrained, the flood seeded ring by ring. */
-function triangulateWithHoles(polygon: Contour, holes: readonly Contour[]): TriMesh {
-  const rings = joinRings(polygon, holes);
-  const { coords, next } = rings;
-  const del = new Delaunator(coords);
-  if (del.triangles.length === 0) throw new HoneError('TRIANGULATION_FAILED', 'all polygon points are collinear: the polygon has no area');
-  let v = 0;
-  try {
-    const con = new Constrainautor(del);
-    for (; v < next.length; v++) con.constrainOne(v, next[v]);
-  } catch (error) {
-    const why = error instanceof Error ? error.message : String(error);
-    throw new HoneError('TRIANGULATION_FAILED', `cannot constrain ${ringName(polygon, holes, v)} edge ${v}–${next[v]}: ${explain(why)}`);
-  }
-  const side = floodInsideRings(del.triangles, del.halfedges, rings);
-  return compactMeshRings(coords, del.triangles, del.halfedges, side, next);
-}
-
 /** Concatenates the outer ring and the holes into one point list with ring links, checking each ring. */
 function joinRings(polygon: Contour, holes: readonly Contour[]): Rings {
   let total = polygon.points.length;
@@ -192,7 +110,9 @@ function joinRings(polygon: Contour, holes: readonly Contour[]): Rings {
     const n = ring.points.length >> 1;
     checkInput(ring.points, n);
     coords.set(ring.points, 2 * offset);
-    // Inside the domain is inside the outer ring and outside each hole ring.
+    // Delaunator's triangles lie on the right of their half-edges in raw y-down coordinates (math sense),
+    // so the triangle holding the half-edge i → i + 1 is inside the outer ring exactly when its signed
+    // area is negative; inside the domain is inside the outer ring and outside each hole ring.
     const inside = (polygonSignedArea(ring.points, n) < 0) !== r > 0 ? 1 : 0;
     for (let i = 0; i < n; i++) {
       next[offset + i] = offset + (i + 1 === n ? 0 : i + 1);
@@ -213,64 +133,33 @@ function ringName(polygon: Contour, holes: readonly Contour[], v: number): strin
   return 'polygon';
 }
 
-function isRingEdge(triangles: Uint32Array, e: number, next: Int32Array): boolean {
-  const a = triangles[e];
-  const b = triangles[e % 3 === 2 ? e - 2 : e + 1];
-  return next[a] === b || next[b] === a;
+/** Per half-edge, 1 when it joins two consecutive points of one ring (in either direction). */
+function ringEdgeMask(triangles: Uint32Array, next: Int32Array): Uint8Array {
+  const wall = new Uint8Array(triangles.length);
+  for (let e = 0; e < triangles.length; e++) {
+    const a = triangles[e];
+    const b = triangles[e % 3 === 2 ? e - 2 : e + 1];
+    wall[e] = next[a] === b || next[b] === a ? 1 : 0;
+  }
+  return wall;
 }
 
-/** `floodInside` for several rings: seeds on every ring edge's inner side, never crossing a ring edge. */
-function floodInsideRings(triangles: Uint32Array, halfedges: Int32Array, rings: Rings): Uint8Array {
+/**
+ * Marks the triangles on the inner side of a ring edge (1) and on its outer side (2), for the flood;
+ * a triangle on both sides means the rings are not simple.
+ */
+function seedInside(triangles: Uint32Array, wall: Uint8Array, rings: Rings): Uint8Array {
   const { next, forwardInside } = rings;
-  const count = triangles.length / 3;
-  const side = new Uint8Array(count);
-  const stack = new Int32Array(count);
-  let top = 0;
+  const side = new Uint8Array(triangles.length / 3);
   for (let e = 0; e < triangles.length; e++) {
-    if (!isRingEdge(triangles, e, next)) continue;
+    if (!wall[e]) continue;
     const a = triangles[e];
     const b = triangles[e % 3 === 2 ? e - 2 : e + 1];
     const forward = next[a] === b;
     const t = (e / 3) | 0;
     const mark = (forward ? forwardInside[a] === 1 : forwardInside[b] === 0) ? 1 : 2;
     if (side[t] !== 0 && side[t] !== mark) throw notSimple();
-    if (side[t] === 0 && mark === 1) stack[top++] = t;
     side[t] = mark;
   }
-  while (top > 0) {
-    const t = stack[--top];
-    for (let k = 0; k < 3; k++) {
-      const e = 3 * t + k;
-      const twin = halfedges[e];
-      if (twin < 0 || isRingEdge(triangles, e, next)) continue;
-      const u = (twin / 3) | 0;
-      if (side[u] === 2) throw notSimple();
-      if (side[u] === 0) {
-        side[u] = 1;
-        stack[top++] = u;
-      }
-    }
-  }
   return side;
-}
-
-/** `compactMesh` for several rings. */
-function compactMeshRings(coords: Float64Array, triangles: Uint32Array, halfedges: Int32Array, side: Uint8Array, next: Int32Array): TriMesh {
-  const count = side.length;
-  const newId = new Int32Array(count);
-  let kept = 0;
-  for (let t = 0; t < count; t++) newId[t] = side[t] === 1 ? kept++ : -1;
-  const outTriangles = new Uint32Array(3 * kept);
-  const outNeighbors = new Int32Array(3 * kept);
-  for (let t = 0; t < count; t++) {
-    const id = newId[t];
-    if (id < 0) continue;
-    for (let k = 0; k < 3; k++) {
-      const e = 3 * t + k;
-      outTriangles[3 * id + k] = triangles[e];
-      const twin = halfedges[e];
-      outNeighbors[3 * id + k] = twin < 0 || isRingEdge(triangles, e, next) ? -1 : newId[(twin / 3) | 0];
-    }
-  }
-  return { vertices: coords, triangles: outTriangles, neighbors: outNeighbors };
 }
