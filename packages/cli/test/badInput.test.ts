@@ -127,3 +127,13 @@ describe('the real command', () => {
     expect(bad.stderr.trimEnd().split('\n')).toEqual([expect.stringContaining('[NOT_A_PICTURE]')]);
   });
 });
+
+describe('an output that cannot be written', () => {
+  it('is one line naming the file, exit 1, nothing left behind', async () => {
+    const out = join(folder, 'no-such-folder', 'rig.json');
+    const result = await hone('rig', figurePath, '-o', out);
+    expect(result.code).toBe(1);
+    expect(result.stderr.trimEnd().split('\n')).toEqual([expect.stringContaining(`${out}: cannot write the file: its folder does not exist [CANNOT_WRITE]`)]);
+    expect(existsSync(out)).toBe(false);
+  });
+});
