@@ -11,7 +11,11 @@ import { placeBranchJoint } from './placeBranchJoint.ts';
 const capWeight = 0.5;
 /** How many times the winner is moved to the Voronoi vertex of its nearest outline points (while that scores better). */
 const refineSteps = 3;
-/** The joint lies within this fraction of the distance from the limb's tip to its branch point, from the tip. */
+/**
+ * The joint lies at least (1 − maxDepth) of the distance from the limb's branch point to its tip away from the
+ * branch point. Measured from the branch point, not the tip: a round cap's tip is wherever Teddy's axis happened
+ * to end on its rim (it moves with a turn or a rescale of the picture), the branch point's junction is stable.
+ */
 const maxDepth = 0.5;
 
 /** Where an end joint goes: image pixels and a triangle of the mesh holding it. */
@@ -39,9 +43,11 @@ export interface EndJoint {
  * the circumcentre of its three nearest outline vertices (spread apart) while that scores better, which finds a
  * cap's centre even where no triangle has three corners on the cap. For a disc head this gives the head's centre
  * (even with a short spur or tuft on its rim), for a capsule arm the hand's centre, for a flat bar end the point
- * half a width inside it. The joint stays within `maxDepth` of the tip-to-branch-point distance from the tip, so
- * a stubby limb's joint stays on its own side. Known weakness: a sharp corner that d points into (a slanted flat
- * end, d tilted by Teddy's axis veering into the corner) scores nearly as well as the end's centre, and may win.
+ * half a width inside it. The joint stays at least (1 − `maxDepth`) of the branch-point-to-tip distance from the
+ * branch point, so a stubby limb's joint stays on its own side; measured from the branch point, whose junction
+ * is stable, rather than from the tip, which on a round cap moves with a turn or rescale of the picture. Known
+ * weakness: a sharp corner that d points into (a slanted flat end, d tilted by Teddy's axis veering into the
+ * corner) scores nearly as well as the end's centre, and may win.
  *
  * @param axis The chordal axis (image pixels).
  * @param mesh The contour CDT (`vertices` `[x0, y0, ...]` image pixels, the outline's points).
@@ -57,10 +63,12 @@ export function placeEndJoint(axis: ChordalAxis, mesh: TriMesh, path: readonly n
   const base = path[0];
   const { dx, dy, back } = capDirection(axis, path, tip);
   const count = limbEnd(axis, mesh, path, back, scratch);
-  const reach = maxDepth * Math.hypot(tip.x - axis.vertices[2 * base], tip.y - axis.vertices[2 * base + 1]);
+  const baseX = axis.vertices[2 * base];
+  const baseY = axis.vertices[2 * base + 1];
+  const closest = (1 - maxDepth) * Math.hypot(tip.x - baseX, tip.y - baseY);
   const best: Best = { x: axis.vertices[2 * end], y: axis.vertices[2 * end + 1], triangle: tip.sideTriangle, score: -Infinity };
   const consider = (x: number, y: number, triangle: number) => {
-    if (Math.hypot(x - tip.x, y - tip.y) > reach) return;
+    if (Math.hypot(x - baseX, y - baseY) < closest) return;
     const score = x * dx + y * dy + (1 + capWeight) * clearance(mesh.vertices, x, y);
     if (score > best.score) Object.assign(best, { x, y, triangle, score });
   };

@@ -40,7 +40,7 @@ const bentFigure = () =>
 const tightSprites = ['adventurer_cheer1', 'flyMan_stand', 'player_stand', 'player_walk1', 'soldier_walk1', 'spikeMan_walk1'];
 /** What the other sprites meet (measured): [end, branch] per transform. */
 const looseSprites: Record<string, Bounds> = {
-  adventurer_jump: { [shift.name]: [exact, exact], [rotate90.name]: [9, tight], [scale2.name]: [24, tight] },
+  adventurer_jump: { [shift.name]: [exact, exact], [rotate90.name]: [tight, tight], [scale2.name]: [22, tight] },
   bunny1_jump: { [shift.name]: [exact, exact], [rotate90.name]: [null, null], [scale2.name]: [null, null] },
   bunny1_stand: { [shift.name]: [exact, exact], [rotate90.name]: [tight, tight], [scale2.name]: [tight, 5] },
   ladyBug_walk: { [shift.name]: [exact, exact], [rotate90.name]: [null, null], [scale2.name]: [3, tight] },
