@@ -62,8 +62,13 @@ export interface RigPiece {
   readonly area: number;
 }
 
-/** Everything the pipeline found for one character, all in image pixels (origin top-left, y down). */
-export interface Rig {
+/**
+ * Everything the pipeline found for one character, all in image pixels (origin top-left, y down). The
+ * piece fields (contours, polygon, holes, mesh, axis, skeleton, loopCuts) are the MAIN piece's: the mesh
+ * is the contour-only CDT that pick works on (vertices: the polygon's points, then each hole's); holes are
+ * empty unless `holes: true`; `loopCuts` go to `pickPart` (empty: it cuts each loop where it is thinnest).
+ */
+export interface Rig extends Omit<RigPiece, 'area'> {
   /** Picture (or canvas) width in pixels. */
   readonly width: number;
   /** Picture (or canvas) height in pixels. */
@@ -72,21 +77,7 @@ export interface Rig {
   readonly source: MaskMethod | 'stroke';
   /** The foreground mask of the main piece the contours were traced from; absent for a drawn stroke. */
   readonly mask?: Mask;
-  /** The traced contours (outer and holes) before simplification. */
-  readonly contours: ContourSet;
-  /** The outer polygon used for the CDT (simplified and resampled). */
-  readonly polygon: Contour;
-  /** The hole polygons honoured by the CDT (simplified): empty unless `holes: true`. */
-  readonly holes: readonly Contour[];
-  /** The contour-only CDT with Teddy's triangle classes: the mesh that pick works on. Vertices: the polygon's points, then each hole's. */
-  readonly mesh: ClassifiedMesh;
-  /** Teddy's chordal axis after pruning. */
-  readonly axis: ChordalAxis;
-  /** The skeleton: end, branch and bend joints joined by straight bones; a loop round each hole. */
-  readonly skeleton: Skeleton;
-  /** The user's cuts of the skeleton's loops: `[a0, b0, ...]` mesh vertex ids of chords; pass to `pickPart`. Empty (the default): `pickPart` cuts each loop where it is thinnest away from the picked bone. */
-  readonly loopCuts: Uint32Array;
-  /** Every piece, largest first; `pieces[0]` is the main piece (the top-level fields above). One entry unless `pieces` was asked. */
+  /** Every piece, largest first; `pieces[0]` is the main piece (the top-level fields). One entry unless `pieces` was asked. */
   readonly pieces: readonly RigPiece[];
   /** Pieces attached to bones of other pieces (`attachPiece`); empty as built. */
   readonly attachments: readonly PieceAttachment[];
