@@ -34,7 +34,8 @@ export interface PosedSkeleton {
  *
  * Bone k's transform is `root ∘ T(parent(k)) ∘ R(head_k, angle_k)`, where R(c, θ) turns about the rest
  * point c by θ: in y-down pixels x' = c + [cos −sin; sin cos](x − c), so +π/2 takes a point right of c to
- * below it. Posed joints are their bone's transform applied to their rest position (the root: `root` alone).
+ * below it. Posed joints are their bone's transform (`jointBone`, so never a loop's cut bone) applied to their
+ * rest position (the root: `root` alone).
  * @param hierarchy From `buildBoneHierarchy`.
  * @param restJoints Rest joint positions `[x0, y0, ...]` (the skeleton's `joints`), image pixels.
  * @param pose Local angles per bone (radians) and an optional whole-figure transform.
@@ -67,7 +68,9 @@ export function poseSkeleton(hierarchy: BoneHierarchy, restJoints: Float64Array,
   transforms.set(root, 6 * boneCount);
   // The root, and any joint in no bone, moves with the whole figure only.
   for (let j = 0; j < restJoints.length >> 1; j++) applyAt(root, 0, restJoints, j, joints);
-  for (let k = 0; k < boneCount; k++) applyAt(transforms, 6 * k, restJoints, boneTail[k], joints);
+  // A loop's cut bone is not its tail's link (the tail follows its own chain).
+  const { jointBone } = hierarchy;
+  for (let k = 0; k < boneCount; k++) if (jointBone[boneTail[k]] === k) applyAt(transforms, 6 * k, restJoints, boneTail[k], joints);
   return { joints, transforms };
 }
 

@@ -21,10 +21,10 @@ export interface RigOptions {
   /**
    * Honour the shape's holes: the CDT leaves them empty, so the axis and the skeleton go round each hole (a
    * loop, cut for picking where it is thinnest: `findLoopCuts`), and a hand on the hip is not fused to the body
-   * through triangles that are not in the picture. Default false, for now: the deformation side (`refineMesh`,
-   * which takes the CDT's vertices as one ring, and `buildBoneHierarchy`, which needs a tree) does not handle
-   * holes yet, so smooth posing, IK, ARAP, animation and export would fail on pictures with holes; the paper's
-   * pick and rigid turn (`pickPart`, `rotatePart`, `hone rig` / `pick` / `pose --at --rotate`) work with holes.
+   * through triangles that are not in the picture. Default false, for now: the whole pipeline handles holes
+   * (`refineMesh` meshes every ring, `buildBoneHierarchy` cuts each loop at the bone farthest from the root),
+   * but the skeleton checks and the measured figures of the shared pictures are still pinned to the paper's
+   * outer-contour-only CDT; flipping the default is the next step.
    * With false the CDT is the paper's outer-contour-only one, exactly as before.
    */
   readonly holes?: boolean;

@@ -1,18 +1,20 @@
 import type { TriMesh } from '../types.ts';
 import { orient } from '../math/orient.ts';
 import type { DeformationMesh } from './refineMesh.ts';
+import { contourRings } from './contourRings.ts';
 
 /**
  * Checks that a deformation mesh tiles its contour CDT's polygon exactly and links back to the CDT; returns
  * the problems found, an empty list when the mesh is fine.
  *
  * Checked: array lengths and ids; every triangle counter-clockwise on screen (`orient` > 0); adjacency
- * symmetric; every edge in at most two triangles; the `-1` edges form one closed ring through exactly the
- * `boundaryVertexCount` boundary vertices, passing the polygon's points 0..n-1 in order, with every added
- * boundary point on its contour edge; Euler characteristic 1 (a disk) with every vertex used; triangle
- * areas sum to the polygon's area (relative 1e-9); each vertex lies in (or within 1e-9 px of) its `cdtTriangle`.
+ * symmetric; every edge in at most two triangles; the `-1` edges form one closed loop per contour ring of
+ * the CDT (outline, holes: `contourRings`) through exactly the `boundaryVertexCount` boundary vertices,
+ * passing each ring's points in order, with every added boundary point on its contour edge; Euler
+ * characteristic 1 − holes with every vertex used; triangle areas sum to the polygon's area less the holes'
+ * (relative 1e-9, so no triangle lies in a hole); each vertex lies in (or within 1e-9 px of) its `cdtTriangle`.
  * @param mesh The refined mesh (image pixels).
- * @param cdt The contour CDT it was made from (its vertices are the polygon).
+ * @param cdt The contour CDT it was made from (its vertices are the polygon's points, then each hole's).
  * @returns Human-readable problems, at most a few per kind.
  * @example expect(checkDeformationMesh(refineMesh(rig.mesh), rig.mesh)).toEqual([])
  */
@@ -35,9 +37,10 @@ export function checkDeformationMesh(mesh: DeformationMesh, cdt: TriMesh): strin
     if (!(o > 0)) add('inverted', `triangle ${t} (orient ${o})`);
   }
   checkAdjacency(mesh, add);
-  checkRing(mesh, cdt.vertices.length >> 1, add);
-  checkEuler(mesh, add);
-  checkArea(mesh, cdt.vertices.subarray(0, cdt.vertices.length), add);
+  const starts = contourRings(cdt);
+  checkRings(mesh, starts, add);
+  checkEuler(mesh, starts.length - 1, add);
+  checkArea(mesh, cdt.vertices, starts, add);
   checkLinks(mesh, cdt, add);
   return problems;
 }
@@ -57,9 +60,12 @@ function checkAdjacency(mesh: TriMesh, add: Add): void {
   }
 }
 
-/** The -1 half-edges must chain into one loop over the boundary vertices, meeting polygon points in order. */
-function checkRing(mesh: DeformationMesh, n: number, add: Add): void {
-  const { triangles, neighbors, vertices, boundaryVertexCount } = mesh;
+/**
+ * The -1 half-edges must chain into one loop per contour ring (outline, holes) over exactly the boundary
+ * vertices, each meeting its ring's points in order.
+ */
+function checkRings(mesh: DeformationMesh, starts: Uint32Array, add: Add): void {
+  const { triangles, neighbors, boundaryVertexCount } = mesh;
   const next = new Int32Array(boundaryVertexCount).fill(-1);
   for (let e = 0; e < triangles.length; e++) {
     if (neighbors[e] >= 0) continue;
@@ -69,33 +75,61 @@ function checkRing(mesh: DeformationMesh, n: number, add: Add): void {
     if (next[a] >= 0) return add('ring', `boundary vertex ${a} starts two boundary edges`);
     next[a] = b;
   }
-  let v = 0;
+  let steps = 0;
+  for (let r = 0; r + 1 < starts.length; r++) {
+    const walked = checkRing(mesh, next, starts[r], starts[r + 1] - starts[r], starts[starts.length - 1], add);
+    if (walked < 0) return;
+    steps += walked;
+  }
+  if (steps !== boundaryVertexCount) add('ring', `boundary rings have ${steps} edges for ${boundaryVertexCount} boundary vertices`);
+}
+
+/**
+ * Walks the boundary loop from ring point `first` (ring of n points first..first+n-1 of the CDT's `points`);
+ * returns its edge count, -1 when broken.
+ */
+function checkRing(mesh: DeformationMesh, next: Int32Array, first: number, n: number, points: number, add: Add): number {
+  const { vertices, boundaryVertexCount } = mesh;
+  const ring = (i: number) => first + (((i % n) + n) % n);
+  let v = first;
   let steps = 0;
   let lastPolygon = 0;
   let direction = 0;
-  let lastSeen = 0;
+  let lastSeen = first;
   do {
     const w = next[v];
-    if (w < 0) return add('ring', `boundary vertex ${v} starts no boundary edge`);
-    if (w < n) {
-      const step = (w - lastPolygon + n) % n;
+    if (w < 0) {
+      add('ring', `boundary vertex ${v} starts no boundary edge`);
+      return -1;
+    }
+    if (w >= first && w < first + n) {
+      const step = (w - first - lastPolygon + n) % n;
       const d = step === 1 ? 1 : step === n - 1 ? -1 : 0;
-      if (d === 0 || (direction !== 0 && d !== direction)) return add('ring', `polygon points ${lastPolygon} then ${w} out of order`);
+      if (d === 0 || (direction !== 0 && d !== direction)) {
+        add('ring', `ring points ${ring(lastPolygon)} then ${w} out of order`);
+        return -1;
+      }
       direction = d;
-      lastPolygon = w;
-    } else if (!onSegment(vertices, lastPolygon, direction >= 0 ? (lastPolygon + 1) % n : (lastPolygon + n - 1) % n, w, direction, n)) {
-      add('ring', `added boundary point ${w} is not on its contour edge`);
+      lastPolygon = w - first;
+    } else if (w < points) {
+      add('ring', `boundary walk from ${first} reached point ${w} of another ring`);
+      return -1;
+    } else {
+      const here = ring(lastPolygon);
+      const ok = direction === 0
+        ? onSegment(vertices, here, ring(lastPolygon + 1), w) || onSegment(vertices, here, ring(lastPolygon - 1), w)
+        : onSegment(vertices, here, ring(lastPolygon + direction), w);
+      if (!ok) add('ring', `added boundary point ${w} is not on its contour edge`);
     }
     lastSeen = w;
     v = w;
     steps++;
-  } while (v !== 0 && steps <= boundaryVertexCount);
-  if (steps !== boundaryVertexCount || lastSeen !== 0) add('ring', `boundary ring has ${steps} edges for ${boundaryVertexCount} boundary vertices`);
+  } while (v !== first && steps <= boundaryVertexCount);
+  if (lastSeen !== first) add('ring', `boundary walk from ${first} does not close`);
+  return steps;
 }
 
-function onSegment(vertices: Float64Array, i: number, j: number, p: number, direction: number, n: number): boolean {
-  // Until the walk's direction is known, accept either neighbouring edge of polygon point i.
-  if (direction === 0) return onSegment(vertices, i, (i + 1) % n, p, 1, n) || onSegment(vertices, i, (i + n - 1) % n, p, 1, n);
+function onSegment(vertices: Float64Array, i: number, j: number, p: number): boolean {
   const ax = vertices[2 * i];
   const ay = vertices[2 * i + 1];
   const ex = vertices[2 * j] - ax;
@@ -107,7 +141,7 @@ function onSegment(vertices: Float64Array, i: number, j: number, p: number, dire
   return s > 0 && s < 1 && Math.abs(ex * py - ey * px) / length < 1e-9 * Math.max(1, length);
 }
 
-function checkEuler(mesh: TriMesh, add: Add): void {
+function checkEuler(mesh: TriMesh, rings: number, add: Add): void {
   const { triangles, neighbors } = mesh;
   const count = mesh.vertices.length >> 1;
   const used = new Uint8Array(count);
@@ -118,17 +152,20 @@ function checkEuler(mesh: TriMesh, add: Add): void {
   for (let e = 0; e < neighbors.length; e++) if (neighbors[e] < 0) boundary++;
   const edges = (triangles.length - boundary) / 2 + boundary;
   const chi = count - edges + triangles.length / 3;
-  if (chi !== 1) add('euler', `V − E + F = ${chi}, want 1 (a disk)`);
+  // A disk with h holes: V − E + F = 1 − h.
+  if (chi !== 2 - rings) add('euler', `V − E + F = ${chi}, want ${2 - rings} (a disk with ${rings - 1} holes)`);
 }
 
-function checkArea(mesh: TriMesh, polygon: Float64Array, add: Add): void {
+function checkArea(mesh: TriMesh, polygon: Float64Array, starts: Uint32Array, add: Add): void {
   const { vertices, triangles } = mesh;
   let sum = 0;
   for (let e = 0; e < triangles.length; e += 3) sum += Math.abs(orient(vertices, triangles[e], triangles[e + 1], triangles[e + 2])) / 2;
-  let twice = 0;
-  const m = polygon.length >> 1;
-  for (let i = 0, j = m - 1; i < m; j = i++) twice += polygon[2 * j] * polygon[2 * i + 1] - polygon[2 * i] * polygon[2 * j + 1];
-  const area = Math.abs(twice) / 2;
+  let area = 0;
+  for (let r = 0; r + 1 < starts.length; r++) {
+    let twice = 0;
+    for (let i = starts[r], j = starts[r + 1] - 1; i < starts[r + 1]; j = i++) twice += polygon[2 * j] * polygon[2 * i + 1] - polygon[2 * i] * polygon[2 * j + 1];
+    area += ((r === 0 ? 1 : -1) * Math.abs(twice)) / 2;
+  }
   if (!(Math.abs(sum - area) <= 1e-9 * area)) add('area', `triangles sum to ${sum}, polygon area is ${area}`);
 }
 

@@ -19,10 +19,11 @@ export interface InteriorPoints {
  * @param cdt The contour CDT (vertices = the polygon, image pixels; triangles counter-clockwise, `orient` > 0).
  * @param spacing Grid spacing in pixels (> 0).
  * @param margin Smallest distance to the contour in pixels.
+ * @param starts The CDT's contour rings (`contourRings`); default one ring of all its vertices.
  * @returns The points and their CDT triangles.
  * @example interiorPoints(rig.mesh, 8, 4).points.length / 2
  */
-export function interiorPoints(cdt: TriMesh, spacing: number, margin: number): InteriorPoints {
+export function interiorPoints(cdt: TriMesh, spacing: number, margin: number, starts?: Uint32Array): InteriorPoints {
   const { vertices, triangles } = cdt;
   const box = bounds(vertices);
   const dy = (spacing * Math.sqrt(3)) / 2;
@@ -32,7 +33,7 @@ export function interiorPoints(cdt: TriMesh, spacing: number, margin: number): I
   const cols = Math.ceil(box.maxX / spacing) - c0 + 2;
   if (rows <= 0 || cols <= 0) return { points: new Float64Array(0), triangles: new Int32Array(0) };
   const owner = new Int32Array(rows * cols).fill(-1);
-  const grid = buildSegmentGrid(vertices, Math.max(margin, 1e-9));
+  const grid = buildSegmentGrid(vertices, Math.max(margin, 1e-9), starts);
   for (let t = 0; t < triangles.length / 3; t++) scanTriangle(vertices, triangles, t, spacing, dy, r0, c0, cols, rows, owner);
   let count = 0;
   for (let key = 0; key < owner.length; key++) {

@@ -3,16 +3,18 @@ import { HoneError } from '../errors.ts';
 import { splitContourEdges } from './splitContourEdges.ts';
 import { interiorPoints } from './interiorPoints.ts';
 import { triangulateSteiner } from './triangulateSteiner.ts';
+import { contourRings } from './contourRings.ts';
 
 /**
  * The mesh that deforms: a refined triangulation of the contour polygon, linked to the paper's contour CDT.
  *
  * Vertex ids, in this order:
- * - `0 .. n-1`: the polygon's points, the same ids as in the contour CDT (so both meshes share the contour);
+ * - `0 .. n-1`: the CDT's points (the polygon's, then each hole's), the same ids as in the contour CDT (so both
+ *   meshes share the contour);
  * - `n .. boundaryVertexCount-1`: points added on contour edges (only when the spacing is finer than the contour's);
  * - `boundaryVertexCount ..`: interior (Steiner) points.
  *
- * `neighbors` is `-1` exactly on boundary edges (the contour, possibly split); triangles are
+ * `neighbors` is `-1` exactly on boundary edges (the outline and the holes' outlines, possibly split); triangles are
  * counter-clockwise on screen (`orient` > 0), as in every `TriMesh`.
  */
 export interface DeformationMesh extends TriMesh {
@@ -45,20 +47,23 @@ export interface RefineOptions {
 const MARGIN = 0.5;
 
 /**
- * Refines the contour CDT into a well-shaped deformation mesh covering exactly the same polygon.
+ * Refines the contour CDT into a well-shaped deformation mesh covering exactly the same polygon (holes stay empty).
  *
  * Interior points are a hexagonal grid of spacing `h` (equilateral triangles in the bulk), dropped where
  * closer than `h / 2` to the contour; contour edges longer than `1.5 h` are split evenly. All points are
  * triangulated by delaunator, every contour (sub)edge is constrained by Constrainautor, and the
  * triangles outside the polygon are dropped. The grid is anchored at the image origin, so the mesh does
- * not depend on the CDT's triangle order.
+ * not depend on the CDT's triangle order. The rings (outline, holes) are read off the CDT's boundary edges
+ * (`contourRings`), so a CDT with holes works as one without.
  *
- * @param cdt The contour-only CDT (`ClassifiedMesh` or `TriMesh` of `triangulatePolygon`): its vertices
- *   ARE the outer polygon (`[x0, y0, ...]`, image pixels, origin top-left, y down), `neighbors` -1 on contour edges.
+ * @param cdt The contour-only CDT (`ClassifiedMesh` or `TriMesh` of `triangulatePolygon`): its vertices ARE
+ *   the outer polygon's points then each hole's in order (`[x0, y0, ...]`, image pixels, origin top-left,
+ *   y down), `neighbors` -1 on contour edges.
  * @param options See {@link RefineOptions}.
  * @returns The refined mesh with `cdtTriangle` linking each vertex to the CDT.
  * @throws HoneError `BAD_ARGUMENT` for a density that is not in (0, 20] or a mesh over `maxVertices`;
- *   `TRIANGULATION_FAILED` when the CDT is empty or the contour cannot be constrained.
+ *   `TRIANGULATION_FAILED` when the CDT is empty, its boundary edges do not make rings of consecutive ids,
+ *   or the contour cannot be constrained.
  * @example const deformation = refineMesh(rig.mesh); deformation.cdtTriangle[v] // CDT triangle of vertex v
  */
 export function refineMesh(cdt: TriMesh, options: RefineOptions = {}): DeformationMesh {
@@ -67,14 +72,15 @@ export function refineMesh(cdt: TriMesh, options: RefineOptions = {}): Deformati
   if (!(density > 0 && density <= 20)) throw new HoneError('BAD_ARGUMENT', `mesh density ${density} is not in (0, 20]`);
   const n = cdt.vertices.length >> 1;
   if (n < 3 || cdt.triangles.length === 0) throw new HoneError('TRIANGULATION_FAILED', 'the contour CDT has no triangle to refine');
-  const { perimeter, area } = polygonMeasures(cdt.vertices, n);
+  const starts = contourRings(cdt);
+  const { perimeter, area } = ringMeasures(cdt.vertices, starts);
   const spacing = perimeter / n / density;
   const estimate = n + area / (0.866 * spacing * spacing);
   if (estimate > maxVertices) {
     throw new HoneError('BAD_ARGUMENT', `density ${density} would make about ${Math.round(estimate)} vertices; the limit is ${maxVertices}`);
   }
-  const boundary = splitContourEdges(cdt, spacing);
-  const inner = interiorPoints(cdt, spacing, MARGIN * spacing);
+  const boundary = splitContourEdges(cdt, spacing, starts);
+  const inner = interiorPoints(cdt, spacing, MARGIN * spacing, starts);
   const boundaryVertexCount = n + (boundary.points.length >> 1);
   const total = boundaryVertexCount + (inner.points.length >> 1);
   const vertices = new Float64Array(2 * total);
@@ -85,19 +91,23 @@ export function refineMesh(cdt: TriMesh, options: RefineOptions = {}): Deformati
   cdtTriangle.set(contourVertexTriangles(cdt, n), 0);
   cdtTriangle.set(boundary.triangles, n);
   cdtTriangle.set(inner.triangles, boundaryVertexCount);
-  const mesh = triangulateSteiner(vertices, boundary.ring);
+  const mesh = triangulateSteiner(vertices, boundary.rings, boundary.insideSigns);
   return { ...mesh, cdtTriangle, boundaryVertexCount, spacing };
 }
 
-/** Perimeter and absolute area of the polygon held by the first n points. */
-function polygonMeasures(points: Float64Array, n: number): { perimeter: number; area: number } {
+/** Total perimeter of the rings, and the area they enclose: the first ring's less the holes'. */
+function ringMeasures(points: Float64Array, starts: Uint32Array): { perimeter: number; area: number } {
   let perimeter = 0;
-  let twice = 0;
-  for (let i = 0, j = n - 1; i < n; j = i++) {
-    perimeter += Math.hypot(points[2 * i] - points[2 * j], points[2 * i + 1] - points[2 * j + 1]);
-    twice += points[2 * j] * points[2 * i + 1] - points[2 * i] * points[2 * j + 1];
+  let area = 0;
+  for (let r = 0; r + 1 < starts.length; r++) {
+    let twice = 0;
+    for (let i = starts[r], j = starts[r + 1] - 1; i < starts[r + 1]; j = i++) {
+      perimeter += Math.hypot(points[2 * i] - points[2 * j], points[2 * i + 1] - points[2 * j + 1]);
+      twice += points[2 * j] * points[2 * i + 1] - points[2 * i] * points[2 * j + 1];
+    }
+    area += (r === 0 ? 1 : -1) * Math.abs(twice) / 2;
   }
-  return { perimeter, area: Math.abs(twice) / 2 };
+  return { perimeter, area: Math.max(0, area) };
 }
 
 /** Per polygon vertex, the lowest-id CDT triangle that uses it (-1 for a vertex no triangle uses). */

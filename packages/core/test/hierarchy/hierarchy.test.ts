@@ -64,13 +64,18 @@ describe('buildBoneHierarchy', () => {
     expect(h.boneParent[3]).toBe(2);
   });
 
-  it('accepts another root and rejects a bad one or a cycle', () => {
+  it('accepts another root and rejects a bad one or bones not connected to the root', () => {
     const h = buildBoneHierarchy(skeleton, 4);
     expect(h.root).toBe(4);
     expectTree(h, skeleton);
     expect(() => buildBoneHierarchy(skeleton, 11)).toThrow(expect.objectContaining({ code: 'BAD_ARGUMENT' }));
-    const cyclic = { ...skeleton, bones: new Uint32Array([...skeleton.bones, 4, 6]) };
-    expect(() => buildBoneHierarchy(cyclic)).toThrow(expect.objectContaining({ code: 'BAD_ARGUMENT' }));
+    const apart = {
+      ...skeleton,
+      joints: new Float64Array([...skeleton.joints, 200, 200, 220, 200]),
+      jointKinds: Uint8Array.from([...skeleton.jointKinds, 0, 0]),
+      bones: new Uint32Array([...skeleton.bones, 11, 12]),
+    };
+    expect(() => buildBoneHierarchy(apart)).toThrow(expect.objectContaining({ code: 'BAD_ARGUMENT' }));
   });
 });
 
