@@ -1,5 +1,6 @@
 import {
   dragLimbEnd,
+  encodePng,
   dragWithPins,
   pickPart,
   posePicture,
@@ -10,7 +11,6 @@ import {
   type TriMesh,
 } from '@hone/core';
 import { parseFlags, parseNumber, parsePoint } from '../args.ts';
-import { encodePng } from '../io/encodePng.ts';
 import { rigInput } from '../io/rigInput.ts';
 import { writeFileAtomic } from '../io/writeFileAtomic.ts';
 import { CliError, aboutFile, type Output } from '../output.ts';
@@ -81,7 +81,7 @@ export async function runPose(args: string[], _out: Output): Promise<void> {
     return meshOf(rig.mesh, rotatePart(rig.mesh.vertices, rig.mesh.triangles, part.triangles, pivotX, pivotY, angle));
   });
   const posed = posePicture(picture, mask, result.rest, result.deformed, result.triangles);
-  const png = await encodePng(posed);
+  const png = encodePng(posed);
   if (values['mesh-out']) await writeFileAtomic(values['mesh-out'], `${JSON.stringify(meshJson(result))}\n`);
   await writeFileAtomic(values.output, png);
 }

@@ -8,19 +8,9 @@ import { checkSkeleton } from '../../src/check/checkSkeleton.ts';
 import { traceContours } from '../../src/contour/traceContours.ts';
 import { JointKind } from '../../src/types.ts';
 import { loadPicture, kenneyPath, kenneyNames } from '../helpers/loadPicture.ts';
+import { insidePolygon } from '../helpers/insidePolygon.ts';
 
 const withHoles = ['adventurer_jump', 'player_walk1', 'soldier_walk1'] as const;
-
-function insidePolygon(points: Float64Array, x: number, y: number): boolean {
-  let inside = false;
-  const n = points.length >> 1;
-  for (let i = 0, j = n - 1; i < n; j = i++) {
-    const yi = points[2 * i + 1];
-    const yj = points[2 * j + 1];
-    if (yi > y !== yj > y && x < ((points[2 * j] - points[2 * i]) * (y - yi)) / (yj - yi) + points[2 * i]) inside = !inside;
-  }
-  return inside;
-}
 
 describe('kenney sprites with a hole, holes honoured', () => {
   const rigs = new Map<string, Rig>();

@@ -7,6 +7,7 @@ import { triangulatePolygon } from '../../src/triangulate/triangulatePolygon.ts'
 import { buildRig } from '../../src/pipeline/buildRig.ts';
 import { loadPicture, kenneyPath } from '../helpers/loadPicture.ts';
 import type { Contour, TriMesh } from '../../src/types.ts';
+import { insidePolygon } from '../helpers/insidePolygon.ts';
 
 /** A regular n-gon of radius r about (cx, cy); `clockwise` (on screen) flips the order. */
 function ngon(n: number, r: number, cx: number, cy: number, clockwise: boolean): Contour {
@@ -19,28 +20,17 @@ function ngon(n: number, r: number, cx: number, cy: number, clockwise: boolean):
   return { points };
 }
 
-function insideRing(points: Float64Array, x: number, y: number): boolean {
-  let inside = false;
-  const n = points.length >> 1;
-  for (let i = 0, j = n - 1; i < n; j = i++) {
-    const yi = points[2 * i + 1];
-    const yj = points[2 * j + 1];
-    if (yi > y !== yj > y && x < ((points[2 * j] - points[2 * i]) * (y - yi)) / (yj - yi) + points[2 * i]) inside = !inside;
-  }
-  return inside;
-}
-
 /** Vertices strictly inside a hole, and triangles whose centroid is inside one. */
 function inHoles(mesh: TriMesh, holes: readonly Contour[]): { vertices: number; triangles: number } {
   const { vertices: v, triangles: t } = mesh;
   let vertices = 0;
   let triangles = 0;
   for (const hole of holes) {
-    for (let i = 0; i < v.length; i += 2) if (insideRing(hole.points, v[i], v[i + 1]) && !onRing(hole.points, v[i], v[i + 1])) vertices++;
+    for (let i = 0; i < v.length; i += 2) if (insidePolygon(hole.points, v[i], v[i + 1]) && !onRing(hole.points, v[i], v[i + 1])) vertices++;
     for (let k = 0; k < t.length; k += 3) {
       const x = (v[2 * t[k]] + v[2 * t[k + 1]] + v[2 * t[k + 2]]) / 3;
       const y = (v[2 * t[k] + 1] + v[2 * t[k + 1] + 1] + v[2 * t[k + 2] + 1]) / 3;
-      if (insideRing(hole.points, x, y)) triangles++;
+      if (insidePolygon(hole.points, x, y)) triangles++;
     }
   }
   return { vertices, triangles };

@@ -8,6 +8,7 @@ import { checkTriMesh } from '../../src/check/checkTriMesh.ts';
 import { checkAxis } from '../../src/check/checkAxis.ts';
 import { TriangleClass, type Contour, type TriMesh } from '../../src/types.ts';
 import { isHoneError } from '../../src/errors.ts';
+import { insidePolygon } from '../helpers/insidePolygon.ts';
 
 /** A regular n-gon of radius r about (cx, cy), turned by `phase` radians, walked clockwise or not on screen. */
 function circle(n: number, r: number, cx = 200, cy = 200, phase = 0.1, reverse = false): Contour {
@@ -17,17 +18,6 @@ function circle(n: number, r: number, cx = 200, cy = 200, phase = 0.1, reverse =
     p.push(cx + r * Math.cos(a), cy + r * Math.sin(a));
   }
   return { points: Float64Array.from(p) };
-}
-
-function insidePolygon(points: Float64Array, x: number, y: number): boolean {
-  let inside = false;
-  const n = points.length >> 1;
-  for (let i = 0, j = n - 1; i < n; j = i++) {
-    const yi = points[2 * i + 1];
-    const yj = points[2 * j + 1];
-    if (yi > y !== yj > y && x < ((points[2 * j] - points[2 * i]) * (y - yi)) / (yj - yi) + points[2 * i]) inside = !inside;
-  }
-  return inside;
 }
 
 /** Ids of the triangles whose centroid lies inside `hole`. */
