@@ -40,7 +40,7 @@ describe('hone export', () => {
   it('makes a project and exports it (its animation, --fps overriding), APNG keeping alpha', async () => {
     const project = join(folder, 'char.hone.json');
     expect((await hone('project', sprite, '--motion', 'sway', '-o', project)).code).toBe(0);
-    expect(JSON.parse(readFileSync(project, 'utf8'))).toMatchObject({ format: 'hone-project', version: 1, animation: { name: 'sway' } });
+    expect(JSON.parse(readFileSync(project, 'utf8'))).toMatchObject({ format: 'hone-project', version: 2, animation: { name: 'sway' } });
     const out = join(folder, 'sway.png');
     const result = await hone('export', project, '--format', 'apng', '--fps', '4', '-o', out);
     expect(result.code, result.stderr).toBe(0);
@@ -50,6 +50,67 @@ describe('hone export', () => {
     const alphas = new Set<number>();
     for (let i = 3; i < first.length; i += 4) alphas.add(first[i]);
     expect(alphas.has(0) && alphas.has(255) && alphas.size > 3).toBe(true);
+  });
+
+  it('hone project re-saves a project keeping every field (limits, pins, cuts, skeleton edits, keyed IK and pins)', async () => {
+    const made = join(folder, 'full.hone.json');
+    expect((await hone('project', sprite, '--motion', 'wave', '-o', made)).code).toBe(0);
+    const project = JSON.parse(readFileSync(made, 'utf8'));
+    const bones = project.animation.boneCount;
+    project.limits = Array.from({ length: bones }, (_, k) => (k === 0 ? [-0.5, null] : [null, null]));
+    project.pins = [[10, 20], [30.5, 40]];
+    project.cuts = [[[1, 2], [3, 4], [5, 6]]];
+    project.skeletonEdits = [{ type: 'moveJoint', at: [10, 10], to: [12, 11] }];
+    project.poses = [{ name: 'current', angles: Array(bones).fill(0.1), root: [1, 0, 0, 1, 2, 3] }];
+    project.animation.ikTargets = [{ id: 1, keys: [{ time: 0, x: 20, y: 30, easing: 'linear' }] }];
+    project.animation.pins = [{ id: 0, anchor: [10, 20], keys: [{ time: 0, x: 11, y: 21, easing: 'step' }] }];
+    const edited = join(folder, 'edited.hone.json');
+    writeFileSync(edited, JSON.stringify(project));
+    const again = join(folder, 'again.hone.json');
+    const result = await hone('project', edited, '-o', again);
+    expect(result.code, result.stderr).toBe(0);
+    expect(JSON.parse(readFileSync(again, 'utf8'))).toEqual(project);
+    // A flag changes what it names and nothing else.
+    const detail = join(folder, 'detail.hone.json');
+    expect((await hone('project', again, '--detail', '0.3', '-o', detail)).code).toBe(0);
+    expect(JSON.parse(readFileSync(detail, 'utf8'))).toEqual({ ...project, rig: { ...project.rig, detail: 0.3 } });
+    // A version 1 file (as Hone wrote it before) opens and is saved as version 2.
+    const v1 = join(folder, 'v1.hone.json');
+    const { limits: _l, pins: _p, cuts: _c, ...old } = project;
+    writeFileSync(v1, JSON.stringify({ ...old, version: 1, skeletonEdits: [], animation: { ...old.animation, pins: [] } }));
+    const v2 = join(folder, 'v2.hone.json');
+    expect((await hone('project', v1, '-o', v2)).code).toBe(0);
+    expect(JSON.parse(readFileSync(v2, 'utf8'))).toMatchObject({ version: 2, skeletonEdits: [], animation: { ikTargets: project.animation.ikTargets } });
+  });
+
+  it('exports a project whose animation keys an IK target: the frames follow the target', async () => {
+    const made = join(folder, 'ik.hone.json');
+    expect((await hone('project', sprite, '--motion', 'sway', '-o', made)).code).toBe(0);
+    const project = JSON.parse(readFileSync(made, 'utf8'));
+    const still = { ...project, animation: { ...project.animation, rotations: [], figure: [], duration: 1, fps: 4, loop: false } };
+    const plain = join(folder, 'still.hone.json');
+    writeFileSync(plain, JSON.stringify(still));
+    const { rig } = await import('@hone/core').then(async (core) => {
+      const parsed = core.parseProject(readFileSync(plain, 'utf8'));
+      return { rig: core.buildRig(core.projectPicture(parsed), core.projectRigOptions(parsed, false)) };
+    });
+    // The end joint farthest from the picture's centre, pulled 12 px right and up over the second.
+    const J = rig.skeleton.joints;
+    let end = -1;
+    for (let j = 0; j < rig.skeleton.jointKinds.length; j++) if (rig.skeleton.jointKinds[j] === 0 && (end < 0 || J[2 * j + 1] < J[2 * end + 1])) end = j;
+    const keyed = { ...still, animation: { ...still.animation, ikTargets: [{ id: end, keys: [{ time: 0, x: J[2 * end], y: J[2 * end + 1], easing: 'linear' }, { time: 1, x: J[2 * end] + 12, y: J[2 * end + 1] - 12, easing: 'linear' }] }] } };
+    const ik = join(folder, 'keyed.hone.json');
+    writeFileSync(ik, JSON.stringify(keyed));
+    const frames = async (file: string, out: string) => {
+      const r = await hone('export', file, '--format', 'png-sequence', '--size', '80x80', '--deformation', 'rigid', '-o', join(folder, out));
+      expect(r.code, r.stderr).toBe(0);
+      return Promise.all([1, 5].map(async (i) => (await sharp(join(folder, `${out.replace('.png', '')}-000${i}.png`)).raw().toBuffer()).toString('hex')));
+    };
+    const [a0, a4] = await frames(plain, 'still.png');
+    const [b0, b4] = await frames(ik, 'ik.png');
+    expect(a0).toBe(a4); // nothing keyed: a still
+    expect(b0).toBe(a0); // the first key holds the joint where it is
+    expect(b4).not.toBe(a4); // the last moved the limb
   });
 
   it('refuses a damaged or foreign project with one line and overwrites nothing', async () => {

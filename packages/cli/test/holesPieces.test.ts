@@ -3,9 +3,9 @@ import { describe, expect, it, beforeAll } from 'vitest';
 import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { checkTriMesh, rigFromJson, type RigJson } from '@hone/core';
-import { paintShapes } from '../../core/test/helpers/paintShapes.ts';
 import { kenneyPath } from '../../core/test/helpers/loadPicture.ts';
-import { hone, temporaryFolder, writePng } from './cliHarness.ts';
+import { hone, temporaryFolder } from './cliHarness.ts';
+import { writeBlobs } from './blobsPicture.ts';
 
 const sprite = kenneyPath('player_walk1'); // its arm closes a loop: one hole
 let folder: string;
@@ -13,8 +13,7 @@ let blobs: string;
 
 beforeAll(async () => {
   folder = temporaryFolder();
-  const picture = paintShapes({ width: 200, height: 200, capsules: [[60, 40, 60, 160, 25], [150, 60, 150, 140, 12], [180, 185, 180, 185, 2]] });
-  blobs = await writePng(folder, 'blobs.png', picture);
+  blobs = await writeBlobs(folder);
 });
 
 async function rigJson(...args: string[]): Promise<RigJson> {
@@ -24,14 +23,17 @@ async function rigJson(...args: string[]): Promise<RigJson> {
   return JSON.parse(result.stdout) as RigJson;
 }
 
-describe('hone rig --holes', () => {
-  it('by default (or --no-holes) the CDT is the outer contour only, as the contract always said', async () => {
-    for (const json of [await rigJson(sprite), await rigJson(sprite, '--no-holes')]) {
-      expect(json.holes).toEqual([]);
-      expect(json.triangulation.vertices).toEqual(json.contour);
-      expect(json.triangulation.triangles).toHaveLength(json.contour.length - 2);
-      expect(json.loopCuts).toEqual([]);
-    }
+describe('hone rig: holes (honoured by default, --no-holes fills them)', () => {
+  it('--no-holes: the CDT is the outer contour only (the paper\'s), holes empty', async () => {
+    const json = await rigJson(sprite, '--no-holes');
+    expect(json.holes).toEqual([]);
+    expect(json.triangulation.vertices).toEqual(json.contour);
+    expect(json.triangulation.triangles).toHaveLength(json.contour.length - 2);
+    expect(json.loopCuts).toEqual([]);
+  });
+
+  it('holes are honoured by default: the same JSON as --holes', async () => {
+    expect(await rigJson(sprite)).toEqual(await rigJson(sprite, '--holes'));
   });
 
   it('--holes: holes lists the hole used, its points follow the contour in the vertices, one more cycle', async () => {

@@ -17,6 +17,7 @@ const picture = { width: info.width, height: info.height, data: new Uint8Array(d
 
 const runs = 3;
 const results: Record<string, number>[] = [];
+let deformation = '';
 for (let run = 0; run < runs; run++) {
   const t0 = performance.now();
   const rig = buildRig(picture);
@@ -31,7 +32,8 @@ for (let run = 0; run < runs; run++) {
   const t2 = performance.now();
   const gif = encodeGif(frames, { fps: animation.fps });
   const t3 = performance.now();
-  results.push({ frames: frames.length, rigAndPoseMs: t1 - t0, renderMs: t2 - t1, gifMs: t3 - t2, exportMs: t3 - t1, totalMs: t3 - t0, bytes: gif.length });
+  results.push({ frames: frames.length, rigAndPoseMs: t1 - t0, renderMs: t2 - t1, gifMs: t3 - t2, exportMs: t3 - t1, totalMs: t3 - t0, bytes: gif.length, triangles: chosen.puppet.mesh.triangles.length / 3 });
+  deformation = chosen.puppet.deformation;
 }
 const median = (key: string) => results.map((r) => r[key]).sort((a, b) => a - b)[Math.floor(runs / 2)];
 console.log(
@@ -39,6 +41,8 @@ console.log(
     {
       bench: 'export 60 frames 512x512 gif (char1, wave, supersample 2)',
       frames: results[0].frames,
+      deformation,
+      triangles: results[0].triangles,
       runs,
       medianMs: { rigAndPose: +median('rigAndPoseMs').toFixed(1), render: +median('renderMs').toFixed(1), gif: +median('gifMs').toFixed(1), export: +median('exportMs').toFixed(1), total: +median('totalMs').toFixed(1) },
       targetMs: 2000,

@@ -18,7 +18,8 @@ export type HoneErrorCode =
   | 'TRIANGULATION_FAILED'
   | 'NO_SKELETON'
   | 'BAD_ARGUMENT'
-  | 'NOT_A_PROJECT';
+  | 'NOT_A_PROJECT'
+  | 'BAD_CUTS';
 
 /** A domain error: something about the user's input, with a stable `code`. */
 export class HoneError extends Error {

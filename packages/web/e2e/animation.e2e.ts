@@ -7,8 +7,8 @@ import { resolve } from 'node:path';
 import sharp from 'sharp';
 import { editorSession, screenshotsDir, waitReady } from './harness.ts';
 import { shoot, type Shot } from './pixels.ts';
+import { pageSteps, type P } from './pageSteps.ts';
 
-type P = { x: number; y: number };
 type Anim = { name: string; duration: number; fps: number; loop: boolean; boneCount: number; rotations: { bone: number; keys: { time: number; angle: number; easing: string }[] }[]; figure: unknown[] };
 type Hone = {
   ready: boolean; busy: boolean; anglesDeg: number[] | null; animation: Anim | null; time: number; playing: boolean;
@@ -30,8 +30,7 @@ let page: Page;
 let savedText = '';
 const errors: string[] = [];
 const hone = <K extends keyof Hone>(key: K) => page.evaluate((k) => JSON.parse(JSON.stringify(window.__hone[k as keyof Hone] ?? null)), key) as Promise<Hone[K]>;
-const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-const toClient = (p: P) => page.evaluate((q) => window.__hone.toClient(q.x, q.y), p);
+const { frame, toClient, skeleton: skeletonNow, dragTo } = pageSteps(() => page);
 
 /** Pixels of the stage (the canvas area) that differ by more than 30 in some channel. */
 async function changedPixels(a: Shot, b: Shot): Promise<number> {
@@ -245,4 +244,154 @@ describe('animation in the editor', () => {
     expect(await hone('notice')).toMatch(/cancelled/);
     expect(errors).toEqual([]);
   });
+
+  it('IK keys play: halfway between two keys the hand is at the halfway target (the chain re-solved, not the angles blended)', async () => {
+    await page.click('#new');
+    await page.waitForFunction(() => window.__hone.ready && window.__hone.animation === null && window.__hone.picture?.kind === 'sample');
+    await page.waitForFunction(() => !window.__hone.busy && window.__hone.skeleton() !== null);
+    await page.keyboard.press('i');
+    const { hand, base, joints } = await arm();
+    // Two targets on a circle about the shoulder, 50° apart: the straight way between them passes well inside the
+    // arc that blending the two keys' angles would follow.
+    const around = (deg: number, t: number) => {
+      const dx = joints[hand].x - joints[base].x, dy = joints[hand].y - joints[base].y, a = (deg * Math.PI) / 180;
+      return { x: joints[base].x + t * (Math.cos(a) * dx - Math.sin(a) * dy), y: joints[base].y + t * (Math.sin(a) * dx + Math.cos(a) * dy) };
+    };
+    await dragTo(joints[hand], around(-25, 0.8));
+    await page.keyboard.press('s');
+    await page.evaluate(() => window.__hone.setTime(1));
+    await dragTo((await skeletonNow()).joints[hand], around(25, 0.8));
+    await page.keyboard.press('s');
+    const a = (await page.evaluate(() => window.__hone.animation))! as unknown as { ikTargets: { id: number; keys: { time: number; x: number; y: number }[] }[] };
+    expect(a.ikTargets.map((t) => t.id)).toEqual([hand]);
+    const [k0, k1] = a.ikTargets[0].keys;
+    expect([k0.time, k1.time]).toEqual([0, 1]);
+    expect(Math.hypot(k1.x - k0.x, k1.y - k0.y)).toBeGreaterThan(30);
+    await page.evaluate(() => window.__hone.setTime(0.5));
+    const mid = (await skeletonNow()).joints[hand];
+    expect(Math.hypot(mid.x - (k0.x + k1.x) / 2, mid.y - (k0.y + k1.y) / 2)).toBeLessThan(0.5);
+    // At the keys the hand is where it was keyed.
+    await page.evaluate(() => window.__hone.setTime(1));
+    const end = (await skeletonNow()).joints[hand];
+    expect(Math.hypot(end.x - k1.x, end.y - k1.y)).toBeLessThan(0.5);
+    expect(errors).toEqual([]);
+  });
+
+  it('ARAP keys play: halfway between two keys the dragged point is at the halfway target and the pins hold', async () => {
+    await page.click('#new');
+    await page.waitForFunction(() => window.__hone.ready && window.__hone.animation === null && window.__hone.picture?.kind === 'sample');
+    await page.waitForFunction(() => !window.__hone.busy && window.__hone.skeleton() !== null);
+    await page.keyboard.press('a');
+    const { hand, joints } = await arm();
+    const sk = await skeletonNow();
+    const pinAt = sk.joints.filter((j, i) => j.kind === 0 && i !== hand && Math.hypot(j.x - joints[hand].x, j.y - joints[hand].y) > 150);
+    for (const p of pinAt) {
+      const c = await toClient(p);
+      await page.mouse.click(c.x, c.y);
+    }
+    const pins = await hone('pins' as keyof Hone) as unknown as number[];
+    expect(pins.length).toBe(pinAt.length);
+    const handle = await page.evaluate((q) => (window.__hone as unknown as { nearestVertex(x: number, y: number): number }).nearestVertex(q.x, q.y), joints[hand]);
+    const deformed = (ids: number[]) => page.evaluate((v) => (window.__hone as unknown as { deformed(ids: number[]): P[] }).deformed(v), ids);
+    await dragTo(joints[hand], { x: joints[hand].x + 20, y: joints[hand].y - 30 });
+    await page.keyboard.press('s');
+    await page.evaluate(() => window.__hone.setTime(1));
+    const at1 = (await deformed([handle]))[0];
+    await dragTo(at1, { x: at1.x + 30, y: at1.y - 30 });
+    await page.keyboard.press('s');
+    const a = (await page.evaluate(() => window.__hone.animation))! as unknown as { pins: { id: number; anchor: [number, number]; keys: { time: number; x: number; y: number }[] }[] };
+    expect(a.pins).toHaveLength(pins.length + 1);
+    const dragged = a.pins.find((t) => Math.hypot(t.keys[1].x - t.keys[0].x, t.keys[1].y - t.keys[0].y) > 20)!;
+    const [k0, k1] = dragged.keys;
+    expect([k0.time, k1.time]).toEqual([0, 1]);
+    await page.evaluate(() => window.__hone.setTime(0.5));
+    const mid = (await deformed([handle]))[0];
+    expect(Math.hypot(mid.x - (k0.x + k1.x) / 2, mid.y - (k0.y + k1.y) / 2)).toBeLessThan(0.5);
+    await page.mouse.move(5, 5);
+    await frame();
+    writeFileSync(resolve(screenshots, 'arap-keys.png'), (await shoot(page)).png);
+    const held = await deformed(pins);
+    for (const p of held) {
+      const track = a.pins.find((t) => Math.hypot(t.keys[0].x - p.x, t.keys[0].y - p.y) < 0.5);
+      expect(track, 'a pin holds its keyed place').toBeDefined();
+    }
+    // Saved and opened again, the project keeps the pins (as places) and the keyed pins.
+    const [download] = await Promise.all([page.waitForEvent('download'), page.keyboard.press('Control+s')]);
+    const file = JSON.parse(readFileSync((await download.path())!, 'utf8'));
+    expect(file.version).toBe(2);
+    expect(file.pins).toHaveLength(pins.length);
+    expect(file.animation.pins).toEqual(a.pins);
+    await page.setInputFiles('#file', { name: 'pins.hone.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(file)) });
+    await page.waitForFunction(() => window.__hone.picture?.name === 'pins' && window.__hone.ready);
+    expect(await hone('pins' as keyof Hone)).toEqual(pins);
+    await page.evaluate(() => window.__hone.setTime(0.5));
+    const again = (await deformed([handle]))[0];
+    expect(Math.hypot(again.x - mid.x, again.y - mid.y)).toBeLessThan(1e-6);
+    expect(errors).toEqual([]);
+  });
+
+  it('exports a 2048² picture at full size: 2048-wide frames with the full-resolution pixels', async () => {
+    // A sprite blown up to 2048 px, painted white with a 1-px black line every 7th column: the 1024-px analysis copy
+    // halves each line into a pale grey (never below ~128), so only frames drawn from the full picture have dark pixels.
+    const sprite = resolve(import.meta.dirname, '../../../../shared/data/kenney/player_walk1.png');
+    const { data } = await sharp(sprite).ensureAlpha().resize(2048, 2048, { kernel: 'nearest', fit: 'contain', background: { r: 0, g: 0, b: 0, alpha: 0 } }).raw().toBuffer({ resolveWithObject: true });
+    for (let p = 0; p < 2048 * 2048; p++) {
+      if (data[4 * p + 3] < 128) continue;
+      const v = (p % 2048) % 7 === 0 ? 0 : 255;
+      data[4 * p] = data[4 * p + 1] = data[4 * p + 2] = v;
+      data[4 * p + 3] = 255;
+    }
+    const big = await sharp(data, { raw: { width: 2048, height: 2048, channels: 4 } }).png({ compressionLevel: 1 }).toBuffer();
+    await page.setInputFiles('#file', { name: 'checker.png', mimeType: 'image/png', buffer: big });
+    await page.waitForFunction(() => window.__hone.picture?.name === 'checker.png' && window.__hone.ready, undefined, { timeout: 60_000 });
+    await page.selectOption('#tl-motion', 'sway');
+    await page.fill('#tl-fps', '1');
+    await page.dispatchEvent('#tl-fps', 'change');
+    await page.fill('#tl-duration', '1');
+    await page.dispatchEvent('#tl-duration', 'change');
+    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    await page.keyboard.press('e');
+    await page.locator('#export-dialog').waitFor({ state: 'visible' });
+    await page.selectOption('#export-format', 'png-sequence');
+    await page.fill('#export-width', '2048');
+    await page.fill('#export-height', '2048');
+    await page.click('#export-go');
+    await page.waitForFunction(() => window.__hone.exportState.status === 'done', undefined, { timeout: 120_000 });
+    const first = await page.evaluate(async () => {
+      const a = document.querySelector<HTMLAnchorElement>('#export-links a')!;
+      const bytes = new Uint8Array(await (await fetch(a.href)).arrayBuffer());
+      let s = '';
+      for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+      return btoa(s);
+    });
+    await page.click('#export-close');
+    const frame = await sharp(Buffer.from(first, 'base64')).ensureAlpha().raw().toBuffer({ resolveWithObject: true });
+    expect(frame.info.width).toBe(2048);
+    expect(frame.info.height).toBe(2048);
+    // Share of the character's pixels (opaque, not at its edge) that are dark: the lines, drawn at full resolution.
+    let dark = 0, count = 0;
+    const px = frame.data;
+    for (let y = 0; y < 2048; y += 2) {
+      for (let x = 1; x < 2047; x++) {
+        const o = 4 * (y * 2048 + x);
+        if (px[o + 3] < 255 || px[o - 1] < 255 || px[o + 7] < 255) continue;
+        count++;
+        if (px[o] < 100) dark++;
+      }
+    }
+    expect(count).toBeGreaterThan(100_000);
+    expect(dark / count).toBeGreaterThan(0.03);
+    expect(errors).toEqual([]);
+  });
 });
+
+/** The sample's left two-bone arm: base → elbow → hand (joint ids) and the posed joints. */
+async function arm() {
+  const h = (await page.evaluate(() => (window.__hone as unknown as { hierarchy: { jointParent: number[] } }).hierarchy))!;
+  const sk = await skeletonNow();
+  const hands = sk.joints.map((j, i) => ({ ...j, i })).filter((j) => j.kind === 0 && h.jointParent[j.i] >= 0 && h.jointParent[h.jointParent[j.i]] >= 0);
+  hands.sort((a, b) => a.x - b.x);
+  const hand = hands[0].i;
+  const elbow = h.jointParent[hand];
+  return { hand, elbow, base: h.jointParent[elbow], joints: sk.joints };
+}

@@ -5,8 +5,8 @@ import { writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { editorSession, screenshotsDir } from './harness.ts';
 import { boxDifference, shoot } from './pixels.ts';
+import { pageSteps, type P } from './pageSteps.ts';
 
-type P = { x: number; y: number };
 type Hone = {
   state: string; tool: string;
   pose: { type: string; angleDeg?: number; endJoint?: number; pivotJoint?: number }[];
@@ -25,10 +25,7 @@ const screenshots = screenshotsDir;
 let page: Page;
 const errors: string[] = [];
 const hone = <K extends keyof Hone>(key: K) => page.evaluate((k) => JSON.parse(JSON.stringify(window.__hone[k as keyof Hone] ?? null)), key) as Promise<Hone[K]>;
-const toClient = (p: P) => page.evaluate((q) => window.__hone.toClient(q.x, q.y), p);
-const skeleton = async () => (await page.evaluate(() => window.__hone.skeleton()))!;
-const layers = (on: string[]) => page.evaluate((l) => ['contour', 'triangles', 'axis', 'skeleton'].forEach((n) => window.__hone.setLayer(n, l.includes(n))), on);
-const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const { toClient, skeleton, layers, frame, dragTo } = pageSteps(() => page);
 const dist = (a: P, b: P) => Math.hypot(a.x - b.x, a.y - b.y);
 
 /** The two-bone limb (base → elbow → hand) whose hand is farthest left or right: the sample's arms. */
@@ -44,16 +41,6 @@ async function arm(side: 'left' | 'right') {
   const ends = sk.joints.map((j, i) => ({ ...j, i })).filter((j) => j.kind === 0);
   const far = ends.reduce((b, j) => (dist(j, sk.joints[hand]) > dist(b, sk.joints[hand]) ? j : b));
   return { hand, elbow, base, far, joints: sk.joints };
-}
-
-/** Presses at image point `from`, moves in `steps` to `to`, releases. */
-async function dragTo(from: P, to: P, steps = 14) {
-  const a = await toClient(from);
-  const b = await toClient(to);
-  await page.mouse.move(a.x, a.y);
-  await page.mouse.down();
-  for (let k = 1; k <= steps; k++) await page.mouse.move(a.x + ((b.x - a.x) * k) / steps, a.y + ((b.y - a.y) * k) / steps);
-  await page.mouse.up();
 }
 
 async function away() {

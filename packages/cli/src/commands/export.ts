@@ -29,6 +29,7 @@ import { readBytes, decodePicture } from '../io/readPicture.ts';
 import { writeFileAtomic } from '../io/writeFileAtomic.ts';
 import { CliError, aboutFile, type Output } from '../output.ts';
 import { rigFlags, rigOptionsFrom } from './rigOptions.ts';
+import { projectRigOptions } from '../../../core/src/project/projectRigOptions.ts';
 
 const formats = ['gif', 'apng', 'png-sequence', 'spritesheet', 'gltf'] as const;
 type Format = (typeof formats)[number];
@@ -62,7 +63,7 @@ export async function runExport(args: string[], out: Output): Promise<void> {
   const input = await loadInput(path, values);
   const { rig, picture } = input;
   const animation = await aboutFile(path, () => pickAnimation(rig, input.animation, motion, values, out));
-  const chosen = chooseDeformation(rig, animation, deformation === 'auto' ? {} : { deformation: deformation as 'smooth' | 'rigid' });
+  const chosen = chooseDeformation(rig, animation, { ...input.puppet, ...(deformation === 'auto' ? {} : { deformation: deformation as 'smooth' | 'rigid' }) });
   if (chosen.reason && deformation === 'auto') out.stderr(`hone export: note: ${chosen.reason}\n`);
   const texture = cutoutTexture(picture, rig.mask!);
   if (format === 'gltf') {
@@ -82,6 +83,8 @@ interface LoadedInput {
   readonly rig: Rig;
   readonly picture: Picture;
   readonly animation: Animation | null;
+  /** A project's root joint and joint limits (for its keyed IK targets), as puppet options. */
+  readonly puppet: { readonly root?: number; readonly limits?: Float64Array };
 }
 
 /** A picture, or a project (`.json`, or any file starting with `{`): its picture, rig settings and animation. */
@@ -93,13 +96,23 @@ async function loadInput(path: string, values: { detail?: string; 'no-bends'?: b
     if (path.toLowerCase().endsWith('.json') || bytes[i] === 0x7b) {
       const project = parseProject(new TextDecoder().decode(bytes));
       const picture = projectPicture(project);
-      const rig = buildRig(picture, { detail: project.rig.detail, skeleton: { bendJoints: project.rig.bendJoints } });
+      // The project's holes, inner-lines and cuts settings shape its rig (and so its animation's bones). Export poses
+      // one piece, the main one, so the Pieces switch is not used here (its attachments cannot be honoured yet).
+      const rig = buildRig(picture, projectRigOptions(project, false));
       if (!rig.mask) throw new CliError(path, 'the project\'s picture has no mask');
-      return { rig, picture, animation: (project.animation as Animation | null) ?? null };
+      return { rig, picture, animation: (project.animation as Animation | null) ?? null, puppet: puppetOptionsOf(project, rig) };
     }
     const picture = await decodePicture(bytes);
-    return { rig: buildRig(picture, rigOptionsFrom(values)), picture, animation: null };
+    return { rig: buildRig(picture, rigOptionsFrom(values)), picture, animation: null, puppet: {} };
   });
+}
+
+/** A project's root and limits when they fit the rebuilt rig (limits: null bound = none). */
+function puppetOptionsOf(project: ReturnType<typeof parseProject>, rig: Rig): { root?: number; limits?: Float64Array } {
+  const bones = rig.skeleton.bones.length / 2;
+  const root = project.rig.root !== null && project.rig.root < rig.skeleton.jointKinds.length ? project.rig.root : undefined;
+  const limits = project.limits && project.limits.length === bones ? Float64Array.from(project.limits.flatMap(([lo, hi]) => [lo ?? NaN, hi ?? NaN])) : undefined;
+  return { ...(root !== undefined ? { root } : {}), ...(limits ? { limits } : {}) };
 }
 
 /** The project's animation, or a preset (default wave), with --fps and --duration applied. */

@@ -14,13 +14,19 @@ import { parseFlags, parseNumber, parsePoint } from '../args.ts';
 import { rigInput } from '../io/rigInput.ts';
 import { writeFileAtomic } from '../io/writeFileAtomic.ts';
 import { CliError, aboutFile, type Output } from '../output.ts';
-import { rigFlags, rigOptionsFrom } from './rigOptions.ts';
+import { cutFlags, rigFlags, rigOptionsFrom, withCutFlags } from './rigOptions.ts';
+import { pickCutPart } from '../../../core/src/cuts/pickCutPart.ts';
+import { cutPartDepth } from '../../../core/src/cuts/cutPartDepth.ts';
+import type { PoseDepth } from '../../../core/src/render/posePicture.ts';
+import { attachFlags, posePiecesOf } from './posePiecesFlags.ts';
 
 /** A deformed mesh: rest and deformed vertices `[x0, y0, ...]` (image pixels) over the same triangles. */
 interface Deformed {
   rest: Float64Array;
   deformed: Float64Array;
   triangles: Uint32Array;
+  /** The depth order of a rigidly turned cut part (in front of the body, the body filled where it was). */
+  depth?: PoseDepth;
 }
 
 const usage =
@@ -33,7 +39,10 @@ const usage =
  *   (children carried, joints blended);
  * - `--ik X,Y:TX,TY`: the limb end nearest X,Y dragged to TX,TY (IK), skinned;
  * - `--drag X,Y:TX,TY [--pin X,Y ...]`: ARAP manipulation of the refined mesh (default pin: the root joint).
- * `--mesh-out mesh.json` also writes `{rest, deformed, triangles}`.
+ * `--mesh-out mesh.json` also writes `{rest, deformed, triangles}`. `--cuts cuts.json` and `--no-inner-lines` as for
+ * `rig`; with `--at`, a part a cut outlines is picked by its own bone (`pickCutPart`), drawn in front of the body
+ * (`--behind`: behind it) and the body is filled in where it was. `--pieces [--min-piece-area F] [--attach P:BONE | auto]`:
+ * every piece is rigged and posed (`posePiecesOf`): the piece under `--at` turns, pieces attached to a bone that turns follow.
  */
 export async function runPose(args: string[], _out: Output): Promise<void> {
   const { values, positionals } = parseFlags(args, {
@@ -46,7 +55,10 @@ export async function runPose(args: string[], _out: Output): Promise<void> {
     density: { type: 'string' },
     'mesh-out': { type: 'string' },
     output: { type: 'string', short: 'o' },
+    behind: { type: 'boolean' },
+    ...attachFlags,
     ...rigFlags,
+    ...cutFlags,
   });
   if (positionals.length !== 1) throw new CliError('', usage);
   if (!values.output) throw new CliError('', 'pose needs -o out.png');
@@ -54,8 +66,14 @@ export async function runPose(args: string[], _out: Output): Promise<void> {
   if (modes !== 1) throw new CliError('', usage);
   const density = parseNumber(values.density, '--density', 1);
   const path = positionals[0];
-  const { rig, picture } = await rigInput(path, rigOptionsFrom(values));
+  const { rig, picture } = await rigInput(path, await withCutFlags(rigOptionsFrom(values), values));
   if (!picture || !rig.mask) throw new CliError(path, 'pose needs a picture, not a stroke file');
+  if (values.pieces) {
+    const posed = await aboutFile(path, () => posePiecesOf(rig, picture, values));
+    if (values['mesh-out']) await writeFileAtomic(values['mesh-out'], `${JSON.stringify(meshJson(posed))}\n`);
+    await writeFileAtomic(values.output, encodePng(posed.picture));
+    return;
+  }
   const mask = rig.mask;
   const result = await aboutFile(path, () => {
     if (values.ik !== undefined) {
@@ -75,12 +93,15 @@ export async function runPose(args: string[], _out: Output): Promise<void> {
       const deformation = prepareDeformation(rig, { density });
       return meshOf(deformation.mesh, turnPartSmoothly(rig, deformation, x, y, angle).vertices);
     }
-    const part = pickPart(rig.skeleton, rig.mesh, x, y, rig.loopCuts.length ? rig.loopCuts : undefined);
+    const part = rig.cuts.length
+      ? pickCutPart(rig.skeleton, rig.mesh, rig.axis, rig.cuts, x, y, rig.loopCuts)
+      : pickPart(rig.skeleton, rig.mesh, x, y, rig.loopCuts.length ? rig.loopCuts : undefined);
     const pivotX = rig.skeleton.joints[2 * part.pivotJoint];
     const pivotY = rig.skeleton.joints[2 * part.pivotJoint + 1];
-    return meshOf(rig.mesh, rotatePart(rig.mesh.vertices, rig.mesh.triangles, part.triangles, pivotX, pivotY, angle));
+    const turned = meshOf(rig.mesh, rotatePart(rig.mesh.vertices, rig.mesh.triangles, part.triangles, pivotX, pivotY, angle));
+    return { ...turned, depth: cutPartDepth(rig.mesh, rig.cuts, part.triangles, values.behind ? -1 : 1) };
   });
-  const posed = posePicture(picture, mask, result.rest, result.deformed, result.triangles);
+  const posed = posePicture(picture, mask, result.rest, result.deformed, result.triangles, result.depth);
   const png = encodePng(posed);
   if (values['mesh-out']) await writeFileAtomic(values['mesh-out'], `${JSON.stringify(meshJson(result))}\n`);
   await writeFileAtomic(values.output, png);

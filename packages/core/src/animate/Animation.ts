@@ -55,6 +55,11 @@ export interface RotationTrack {
 export interface PointTrack {
   readonly id: number;
   readonly keys: readonly PointKey[];
+  /**
+   * An ARAP pin's rest position `[x, y]`, image pixels: the pin holds the mesh vertex nearest to it (so it finds
+   * its vertex on any mesh of the character). Unused for an IK target; a pin track without it is not applied.
+   */
+  readonly anchor?: readonly [number, number];
 }
 
 /** An animation over the bones of one character. */
@@ -75,9 +80,15 @@ export interface Animation {
   readonly figure: readonly FigureKey[];
   /** The point the figure turns about, image pixels `[x, y]` (e.g. between the feet). */
   readonly figurePivot: readonly [number, number];
-  /** IK targets per limb end joint: sampled into the pose for an IK solver (not applied by `posePuppet`). */
+  /**
+   * IK targets per limb end joint (`id`): each frame the limb's chain is re-solved (`solveKeyedIK`) from the
+   * keyed rotations towards the target interpolated between keys. Applied by `poseAnimation`, not `posePuppet`.
+   */
   readonly ikTargets: readonly PointTrack[];
-  /** ARAP pin targets per pin: sampled into the pose for an ARAP solver (not applied by `posePuppet`). */
+  /**
+   * ARAP pins (`id` = pin index, `anchor` = its rest position): each frame the mesh is re-solved with the pins
+   * at their interpolated targets (`prepareKeyedPins`, `sculptKeyedPins`). Applied by `poseAnimation`.
+   */
   readonly pins: readonly PointTrack[];
 }
 

@@ -3,6 +3,7 @@ import { buildBoneHierarchy, type BoneHierarchy } from '../hierarchy/buildBoneHi
 import { refineMesh, type RefineOptions } from '../refine/refineMesh.ts';
 import { computeSkinWeights, type SkinWeights } from '../skin/computeSkinWeights.ts';
 import { rigidSkinWeights } from './rigidSkinWeights.ts';
+import { HoneError } from '../errors.ts';
 
 /** Everything needed to pose a character by bone angles: the mesh that deforms and its skinning. */
 export interface Puppet {
@@ -17,6 +18,8 @@ export interface Puppet {
    * CDT, each vertex wholly on the bone whose pick region holds it (the paper's FK, a hinge stretches).
    */
   readonly deformation: 'smooth' | 'rigid';
+  /** Joint limits for keyed IK targets, 2 per bone `[min0, max0, ...]` radians (NaN: none); absent: none. */
+  readonly limits?: Float64Array;
 }
 
 /** Options of {@link buildPuppet}. */
@@ -27,6 +30,8 @@ export interface PuppetOptions {
   readonly density?: RefineOptions['density'];
   /** Root joint of the hierarchy (default: the most central branch point). */
   readonly root?: number;
+  /** Joint limits the puppet's keyed IK targets are solved within (see `Puppet.limits`). */
+  readonly limits?: Float64Array;
 }
 
 /**
@@ -35,7 +40,8 @@ export interface PuppetOptions {
  * @param rig The contour CDT (`mesh`, image pixels) and the skeleton built on it (e.g. a `Rig`).
  * @param options Deformation kind, mesh density, root joint.
  * @returns The puppet; `deformation` says which deformation it got.
- * @throws HoneError `NO_SKELETON` or `BAD_ARGUMENT` from `buildBoneHierarchy` (an empty or cyclic skeleton).
+ * @throws HoneError `NO_SKELETON` or `BAD_ARGUMENT` from `buildBoneHierarchy` (an empty or cyclic skeleton);
+ *   `BAD_ARGUMENT` for limits that are not 2 per bone.
  * @example const puppet = buildPuppet(rig); posePuppet(puppet, sampleAnimation(animation, 0.5))
  */
 export function buildPuppet(rig: { readonly mesh: TriMesh; readonly skeleton: Skeleton }, options: PuppetOptions = {}): Puppet {
@@ -44,11 +50,19 @@ export function buildPuppet(rig: { readonly mesh: TriMesh; readonly skeleton: Sk
     try {
       const mesh = refineMesh(rig.mesh, options.density === undefined ? {} : { density: options.density });
       const weights = computeSkinWeights(mesh, rig.mesh, rig.skeleton, hierarchy);
-      return { skeleton: rig.skeleton, hierarchy, mesh, weights, deformation: 'smooth' };
+      return { skeleton: rig.skeleton, hierarchy, mesh, weights, deformation: 'smooth', ...limitsOf(options, hierarchy) };
     } catch {
       // A shape the refiner cannot mesh still animates: the paper's rigid parts on the CDT.
     }
   }
   const weights = rigidSkinWeights(rig.mesh, rig.skeleton, hierarchy);
-  return { skeleton: rig.skeleton, hierarchy, mesh: rig.mesh, weights, deformation: 'rigid' };
+  return { skeleton: rig.skeleton, hierarchy, mesh: rig.mesh, weights, deformation: 'rigid', ...limitsOf(options, hierarchy) };
+}
+
+/** The limits option when it fits the hierarchy (2 per bone), else nothing. */
+function limitsOf(options: PuppetOptions, hierarchy: BoneHierarchy): { limits?: Float64Array } {
+  const { limits } = options;
+  if (!limits) return {};
+  if (limits.length !== 2 * hierarchy.boneHead.length) throw new HoneError('BAD_ARGUMENT', `joint limits hold ${limits.length} numbers for ${hierarchy.boneHead.length} bones (want 2 per bone)`);
+  return { limits: Float64Array.from(limits) };
 }

@@ -3,6 +3,10 @@ import type { Animation } from '../animate/Animation.ts';
 import { buildPuppet, type Puppet, type PuppetOptions } from '../animate/buildPuppet.ts';
 import { foldedTriangles } from './foldedTriangles.ts';
 import { posedFrames, type PosedFrames } from './posedFrames.ts';
+import { skinLag } from './skinLag.ts';
+
+/** Largest lag of a limb end behind its bone (`skinLag`) kept with smooth skinning, as a fraction of the character's size. */
+const maxLagFraction = 0.03;
 
 /** The puppet an export uses and its posed frames. */
 export interface ChosenDeformation {
@@ -15,11 +19,16 @@ export interface ChosenDeformation {
 }
 
 /**
- * Poses an animation with smooth skinning when it stays clean, else with the paper's rigid parts.
+ * Poses an animation with smooth skinning when it stays clean and follows the bones, else with the paper's
+ * rigid parts.
  *
- * Linear blend skinning collapses a limb turned far past ±90° (a forearm raised to wave); rigid parts
- * never fold (their hinge stretches instead). So the smooth puppet is tried first and kept only when no
- * triangle of any frame folds or shrinks below a fifth of its area (`foldedTriangles`).
+ * Smooth skinning blends turns by angle about the joints and is checked to fold no triangle with every bone
+ * turned within ±90°, alone or all at once (`computeSkinWeights`); past that (a forearm raised far to wave)
+ * its linear triangles can still fold, while rigid parts never fold (their hinge stretches instead). Where its
+ * blend bands are long (a pivot deep in the body) a limb takes only part of its bone's turn and the motion
+ * all but vanishes (a wave that does not lift the hand). So the smooth puppet is tried first and kept only
+ * when no triangle of any frame folds or shrinks below a fifth of its area (`foldedTriangles`) and no limb end
+ * lags its bone by more than 3 % of the character's size (`skinLag`).
  * @param rig The contour CDT and skeleton (e.g. a `Rig`).
  * @param animation Over the skeleton's bones (as `createMotion` makes it from `buildBoneHierarchy(rig.skeleton)`).
  * @param options `deformation: 'rigid'` skips the smooth try; `'smooth'` keeps smooth whatever folds.
@@ -33,12 +42,30 @@ export function chooseDeformation(rig: { readonly mesh: TriMesh; readonly skelet
     if (smooth.deformation === 'smooth') {
       let folds = 0;
       for (const v of frames.vertices) folds += foldedTriangles(smooth.mesh, v);
-      if (folds === 0 || options.deformation === 'smooth') return { puppet: smooth, frames, smoothFolds: folds };
+      if (options.deformation === 'smooth') return { puppet: smooth, frames, smoothFolds: folds };
+      const lag = folds === 0 ? skinLag(smooth, animation) : 0;
+      const tolerance = maxLagFraction * characterSize(rig.mesh.vertices);
+      if (folds === 0 && lag <= tolerance) return { puppet: smooth, frames, smoothFolds: folds };
       const rigid = buildPuppet(rig, { ...options, deformation: 'rigid' });
-      return { puppet: rigid, frames: posedFrames(rigid, animation), smoothFolds: folds, reason: `smooth skinning folds ${folds} triangles over the frames: rigid parts used` };
+      const reason = folds > 0
+        ? `smooth skinning folds ${folds} triangles over the frames: rigid parts used`
+        : `smooth skinning lags a limb end ${lag.toFixed(0)} px behind its bone (over ${tolerance.toFixed(0)} px): rigid parts used`;
+      return { puppet: rigid, frames: posedFrames(rigid, animation), smoothFolds: folds, reason };
     }
     return { puppet: smooth, frames, smoothFolds: 0, reason: 'the deformation mesh could not be built: rigid parts used' };
   }
   const rigid = buildPuppet(rig, options);
   return { puppet: rigid, frames: posedFrames(rigid, animation), smoothFolds: 0, reason: 'rigid deformation asked for' };
+}
+
+/** The larger side of the box of `[x0, y0, ...]`, in pixels. */
+function characterSize(vertices: Float64Array): number {
+  let [minX, minY, maxX, maxY] = [Infinity, Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < vertices.length; i += 2) {
+    minX = Math.min(minX, vertices[i]);
+    maxX = Math.max(maxX, vertices[i]);
+    minY = Math.min(minY, vertices[i + 1]);
+    maxY = Math.max(maxY, vertices[i + 1]);
+  }
+  return Math.max(maxX - minX, maxY - minY);
 }

@@ -18,7 +18,7 @@ export interface GifOptions {
 
 // gifenc ships CommonJS for node (named exports not detectable: they sit on `default`) and ESM for bundlers.
 const gifenc: typeof gifencModule = 'GIFEncoder' in gifencModule ? gifencModule : (gifencModule as unknown as { default: typeof gifencModule }).default;
-const { GIFEncoder, applyPalette, quantize } = gifenc;
+const { GIFEncoder, quantize } = gifenc;
 
 /** Pixels with alpha below this are the GIF's transparent colour; the rest are opaque. */
 const ALPHA_CUT = 128;
@@ -41,18 +41,18 @@ export function encodeGif(frames: readonly Picture[], options: GifOptions): Uint
   const transparent = frames.some(hasTransparency);
   const colours = transparent ? 255 : 256;
   const shared = options.palette === 'frame' ? null : buildPalette(sampleFrames(frames), colours);
+  // One colour lookup per palette, filled as colours are met: with the shared palette every frame reuses it.
+  let lookup = shared ? paletteLookup(shared) : null;
   const gif = GIFEncoder();
   const delay = 1000 / options.fps;
   frames.forEach((frame, i) => {
     const palette = shared ?? buildPalette([frame], colours);
+    if (!shared) lookup = paletteLookup(palette);
     const full: Palette = transparent ? [...palette, [0, 0, 0]] : palette;
-    const index = applyPalette(frame.data, palette, 'rgb565');
-    if (transparent) {
-      const cut = palette.length;
-      for (let p = 0; p < index.length; p++) if (frame.data[4 * p + 3] < ALPHA_CUT) index[p] = cut;
-    }
+    const index = indexPixels(frame.data, lookup!, transparent ? palette.length : -1);
     gif.writeFrame(index, width, height, {
-      palette: full,
+      // The shared palette is the GIF's global colour table (written with the first frame), not repeated per frame.
+      palette: shared && i > 0 ? undefined : full,
       delay,
       repeat: options.loop === false ? -1 : 0,
       ...(transparent ? { transparent: true, transparentIndex: palette.length } : {}),
@@ -60,6 +60,58 @@ export function encodeGif(frames: readonly Picture[], options: GifOptions): Uint
   });
   gif.finish();
   return gif.bytes();
+}
+
+/** A palette and its colour cache: RGB 5-5-5 bin → palette index (−1: not met yet). */
+interface PaletteLookup {
+  readonly palette: Palette;
+  readonly bins: Int16Array;
+}
+
+function paletteLookup(palette: Palette): PaletteLookup {
+  return { palette, bins: new Int16Array(32768).fill(-1) };
+}
+
+/**
+ * Palette indices of straight RGBA pixels: each RGB 5-5-5 bin takes the palette colour nearest the first pixel
+ * met in it (as gifenc's `applyPalette` does), cached across frames; alpha < `ALPHA_CUT` gets `cut` (when ≥ 0).
+ */
+function indexPixels(data: Uint8Array | Uint8ClampedArray, lookup: PaletteLookup, cut: number): Uint8Array {
+  const count = data.length >> 2;
+  const index = new Uint8Array(count);
+  // Little-endian RGBA words (R in the low byte), as the renderer writes them; an unaligned view is copied first.
+  const bytes = data.byteOffset % 4 === 0 ? data : new Uint8Array(data);
+  const words = new Uint32Array(bytes.buffer, bytes.byteOffset, count);
+  const { bins, palette } = lookup;
+  for (let p = 0; p < count; p++) {
+    const w = words[p];
+    if (cut >= 0 && w >>> 24 < ALPHA_CUT) {
+      index[p] = cut;
+      continue;
+    }
+    const r = w & 255, g = (w >>> 8) & 255, b = (w >>> 16) & 255;
+    // 5 bits per channel, the bins of gifenc's 'rgb565' mode, so the indices are the ones it would give.
+    const bin = ((r >> 3) << 10) | ((g >> 3) << 5) | (b >> 3);
+    let k = bins[bin];
+    if (k < 0) bins[bin] = k = nearestColour(palette, r, g, b);
+    index[p] = k;
+  }
+  return index;
+}
+
+function nearestColour(palette: Palette, r: number, g: number, b: number): number {
+  let best = 0;
+  let bestDistance = Infinity;
+  for (let k = 0; k < palette.length; k++) {
+    const c = palette[k];
+    const d = (c[0] - r) ** 2 + (c[1] - g) ** 2 + (c[2] - b) ** 2;
+    if (d <= bestDistance) {
+      // On a tie the later colour wins, as in gifenc.
+      bestDistance = d;
+      best = k;
+    }
+  }
+  return best;
 }
 
 function checkFrames(frames: readonly Picture[]): { width: number; height: number } {
@@ -74,7 +126,14 @@ function checkFrames(frames: readonly Picture[]): { width: number; height: numbe
 }
 
 function hasTransparency(frame: Picture): boolean {
-  for (let i = 3; i < frame.data.length; i += 4) if (frame.data[i] < ALPHA_CUT) return true;
+  const { data } = frame;
+  if (data.byteOffset % 4 !== 0) {
+    for (let i = 3; i < data.length; i += 4) if (data[i] < ALPHA_CUT) return true;
+    return false;
+  }
+  // Little-endian RGBA words: alpha is the top byte, so alpha < 128 is a word below 2³¹.
+  const words = new Uint32Array(data.buffer, data.byteOffset, data.length >> 2);
+  for (let i = 0; i < words.length; i++) if (words[i] < 0x80000000) return true;
   return false;
 }
 

@@ -3,6 +3,7 @@ import type { Animation } from '../animate/Animation.ts';
 import type { Puppet } from '../animate/buildPuppet.ts';
 import { frameTimes } from '../animate/frameTimes.ts';
 import { sampleAnimation } from '../animate/sampleAnimation.ts';
+import { solveKeyedIK } from '../animate/solveKeyedIK.ts';
 import { HoneError } from '../errors.ts';
 
 /** Options of {@link encodeGlb}. */
@@ -27,7 +28,8 @@ export interface GlbOptions {
  *   WEIGHTS_0 are the puppet's 4 skinning slots (transform id `boneCount` = the root joint).
  * - Animation: each animated bone's local rotation about Z as quaternions (positive Hone angles are
  *   clockwise on screen, so they turn by −angle about +Z), and the root's translation and rotation, baked at
- *   the animation's frame times (plus its end for a loop), linear.
+ *   the animation's frame times (plus its end for a loop), linear. Keyed IK targets are baked in (chains
+ *   re-solved per frame); keyed ARAP pins are not (a skin cannot hold a free-form shape: they are left out).
  * @param puppet From `buildPuppet`.
  * @param animation Over the puppet's bones, or null for a still rig.
  * @param texturePng PNG bytes of the texture.
@@ -159,17 +161,24 @@ function skinAttributes(puppet: Puppet): { joints: Uint16Array; weights: Float32
 function addAnimation(doc: Document, buffer: ReturnType<Document['createBuffer']>, puppet: Puppet, animation: Animation, joints: Joints, frame: GlFrame): void {
   const times = frameTimes(animation);
   if (animation.loop) times.push(animation.duration);
-  const poses = times.map((t) => sampleAnimation(animation, t));
+  // Keyed IK targets are baked: each frame's chains re-solved (within the puppet's limits) into its joint rotations.
+  const poses = times.map((t) => {
+    const pose = sampleAnimation(animation, t);
+    return pose.ikTargets.length > 0 ? { ...pose, angles: solveKeyedIK(puppet.hierarchy, puppet.skeleton.joints, pose, puppet.limits) } : pose;
+  });
   const input = doc.createAccessor().setType('SCALAR').setArray(Float32Array.from(times)).setBuffer(buffer);
   const clip = doc.createAnimation(animation.name);
   const channel = (node: Node, path: 'rotation' | 'translation', values: Float32Array, type: 'VEC3' | 'VEC4') => {
     const sampler = doc.createAnimationSampler().setInput(input).setOutput(doc.createAccessor().setType(type).setArray(values).setBuffer(buffer)).setInterpolation('LINEAR');
     clip.addSampler(sampler).addChannel(doc.createAnimationChannel().setTargetNode(node).setTargetPath(path).setSampler(sampler));
   };
-  for (const track of animation.rotations) {
+  const animated = new Set(animation.rotations.map((track) => track.bone));
+  for (const pose of poses) pose.angles.forEach((angle, bone) => angle !== 0 && animated.add(bone));
+  for (const bone of [...animated].sort((a, b) => a - b)) {
+    if (!joints.nodes[bone]) continue;
     const q = new Float32Array(4 * times.length);
-    poses.forEach((pose, i) => q.set(zQuaternion(-pose.angles[track.bone]), 4 * i));
-    channel(joints.nodes[track.bone], 'rotation', q, 'VEC4');
+    poses.forEach((pose, i) => q.set(zQuaternion(-pose.angles[bone]), 4 * i));
+    channel(joints.nodes[bone], 'rotation', q, 'VEC4');
   }
   if (animation.figure.length > 0) {
     const rootPosition = joints.positions[joints.positions.length - 1];

@@ -1,7 +1,8 @@
 import type { Animation } from '../animate/Animation.ts';
 import type { Puppet } from '../animate/buildPuppet.ts';
 import { frameTimes } from '../animate/frameTimes.ts';
-import { posePuppet } from '../animate/posePuppet.ts';
+import { poseAnimation } from '../animate/poseAnimation.ts';
+import { prepareKeyedPins } from '../animate/prepareKeyedPins.ts';
 import { sampleAnimation } from '../animate/sampleAnimation.ts';
 
 /** Every frame of an animation posed, ready to render. */
@@ -17,11 +18,13 @@ export interface PosedFrames {
 }
 
 /**
- * Poses a puppet at every frame time of an animation (cheap: FK + skinning, no pixels), and the box they cover.
+ * Poses a puppet at every frame time of an animation (`poseAnimation`: FK, keyed IK targets within the puppet's
+ * limits, keyed ARAP pins, skinning; no pixels), and the box they cover.
  * @param puppet From `buildPuppet`.
  * @param animation Over the puppet's bones.
  * @returns Times, posed vertices, layering references and bounds.
- * @throws HoneError `BAD_ARGUMENT` when the animation's bone count is not the puppet's.
+ * @throws HoneError `BAD_ARGUMENT` when the animation's bone count is not the puppet's, or its pins cannot hold
+ *   the mesh (`prepareKeyedPins`).
  * @example const frames = posedFrames(puppet, animation); fitLayout(frames.bounds)
  */
 export function posedFrames(puppet: Puppet, animation: Animation): PosedFrames {
@@ -30,10 +33,10 @@ export function posedFrames(puppet: Puppet, animation: Animation): PosedFrames {
   const vertices: Float64Array[] = [];
   const references: Float64Array[] = [];
   let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  const pins = prepareKeyedPins(puppet.mesh, animation);
   for (const t of times) {
-    const pose = sampleAnimation(animation, t);
-    const posed = posePuppet(puppet, pose).vertices;
-    const m = pose.root;
+    const posed = poseAnimation(puppet, animation, t, pins).vertices;
+    const m = sampleAnimation(animation, t).root;
     const reference = new Float64Array(rest.length);
     for (let i = 0; i < rest.length; i += 2) {
       reference[i] = m[0] * rest[i] + m[2] * rest[i + 1] + m[4];

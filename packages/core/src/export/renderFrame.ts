@@ -53,35 +53,45 @@ export function renderFrame(
   if (!(Number.isInteger(ss) && ss >= 1 && ss <= 4)) throw new HoneError('BAD_ARGUMENT', `supersample ${ss} is not 1, 2, 3 or 4`);
   if (posed.length !== rest.length || reference.length !== rest.length) throw new HoneError('BAD_ARGUMENT', 'rest, posed and reference differ in length');
   const mesh = skirtMesh(rest, posed, triangles, SKIRT_MARGIN);
-  const width = layout.width * ss;
-  const height = layout.height * ss;
   // Output sample centres sit at (i + 0.5) / ss − 0.5 output pixels: shift by that so the box filter is centred.
   const k = layout.scale * ss;
   const shift = (ss - 1) / 2;
   const placed = new Float64Array(mesh.deformed.length);
-  for (let i = 0; i < placed.length; i += 2) {
-    placed[i] = mesh.deformed[i] * k + layout.offsetX * ss + shift;
-    placed[i + 1] = mesh.deformed[i + 1] * k + layout.offsetY * ss + shift;
-  }
-  const moved = movedTriangles(reference, posed, triangles);
-  const below = new Uint8Array(width * height * 4);
-  const above = new Uint8Array(width * height * 4);
-  renderMesh(texture, mesh.rest, placed, layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 0), { width, height, data: below }, new Uint8Array(width * height));
-  renderMesh(texture, mesh.rest, placed, layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 1), { width, height, data: above }, new Uint8Array(width * height));
-  // Only output pixels under the mesh's box can hold the character: the rest is background.
   let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
   for (let i = 0; i < placed.length; i += 2) {
-    minX = Math.min(minX, placed[i]);
-    maxX = Math.max(maxX, placed[i]);
-    minY = Math.min(minY, placed[i + 1]);
-    maxY = Math.max(maxY, placed[i + 1]);
+    const x = (placed[i] = mesh.deformed[i] * k + layout.offsetX * ss + shift);
+    const y = (placed[i + 1] = mesh.deformed[i + 1] * k + layout.offsetY * ss + shift);
+    if (x < minX) minX = x;
+    if (x > maxX) maxX = x;
+    if (y < minY) minY = y;
+    if (y > maxY) maxY = y;
   }
+  // Only output pixels under the mesh's box can hold the character: the layers are rendered over that box alone
+  // (in samples, its origin moved to 0), so a small character in a big frame costs little.
   const box = [
     clampInt(Math.floor(minX / ss) - 1, layout.width),
     clampInt(Math.floor(minY / ss) - 1, layout.height),
     clampInt(Math.ceil(maxX / ss) + 1, layout.width),
     clampInt(Math.ceil(maxY / ss) + 1, layout.height),
   ] as const;
+  const width = (box[2] - box[0]) * ss;
+  const height = (box[3] - box[1]) * ss;
+  if (width > 0 && height > 0 && (box[0] !== 0 || box[1] !== 0)) {
+    for (let i = 0; i < placed.length; i += 2) {
+      placed[i] -= box[0] * ss;
+      placed[i + 1] -= box[1] * ss;
+    }
+  }
+  const moved = movedTriangles(reference, posed, triangles);
+  const below = new Uint8Array(width * height * 4);
+  const above = new Uint8Array(width * height * 4);
+  const drawn = new Uint8Array(width * height);
+  renderMesh(texture, mesh.rest, placed, layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 0), { width, height, data: below }, drawn);
+  const top = layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 1);
+  if (top.length > 0) {
+    drawn.fill(0);
+    renderMesh(texture, mesh.rest, placed, top, { width, height, data: above }, drawn);
+  }
   return downsample(below, above, layout.width, layout.height, ss, options.background ?? 'transparent', box);
 }
 
@@ -108,7 +118,10 @@ function layerTriangles(triangles: Uint32Array, owners: Uint32Array, moved: Uint
   return Uint32Array.from(out);
 }
 
-/** `above` over `below` per sample, box-filtered ss × ss in premultiplied alpha, over the background. */
+/**
+ * `above` over `below` per sample, box-filtered ss × ss in premultiplied alpha, over the background. The layers
+ * cover `box` (output pixels) only: sample (0, 0) of a layer is the top-left sample of output pixel (box[0], box[1]).
+ */
 function downsample(
   below: Uint8Array,
   above: Uint8Array,
@@ -119,44 +132,112 @@ function downsample(
   box: readonly [number, number, number, number],
 ): Picture {
   const out = new Uint8Array(width * height * 4);
-  const sw = width * ss;
+  const sw = (box[2] - box[0]) * ss;
   const n = ss * ss;
   const opaque = background !== 'transparent';
   const [br, bg, bb] = opaque ? background : [0, 0, 0];
   if (opaque) new Uint32Array(out.buffer).fill(((255 << 24) | (bb << 16) | (bg << 8) | br) >>> 0); // little-endian RGBA
-  // Sums in 0..255² units: colour·α of the top plus the bottom's colour·α·(1 − α_top) (premultiplied source-over).
+  const top = new Uint32Array(above.buffer, above.byteOffset, above.length >> 2);
+  const bottom = new Uint32Array(below.buffer, below.byteOffset, below.length >> 2);
+  const half = n >> 1;
   for (let y = box[1]; y < box[3]; y++) {
     for (let x = box[0]; x < box[2]; x++) {
-      let a = 0, r = 0, g = 0, b = 0;
-      for (let dy = 0; dy < ss; dy++) {
-        let o = 4 * ((y * ss + dy) * sw + x * ss);
-        for (let dx = 0; dx < ss; dx++, o += 4) {
-          const at = above[o + 3];
-          const ab = below[o + 3];
-          if (at === 0 && ab === 0) continue;
-          const wb = ab * (255 - at) * INV255;
-          a += at + wb;
-          r += above[o] * at + below[o] * wb;
-          g += above[o + 1] * at + below[o + 1] * wb;
-          b += above[o + 2] * at + below[o + 2] * wb;
+      const first = (y - box[1]) * ss * sw + (x - box[0]) * ss;
+      const o = 4 * (y * width + x);
+      if (ss === 2 && quadDone(top, bottom, first, sw, out, o)) continue;
+      // Most pixels lie inside the character, every sample opaque (the top layer's, or the bottom's where the top
+      // has nothing): then the pixel is the plain mean of those samples.
+      let r = 0, g = 0, b = 0, plain = 0, empty = 0;
+      for (let dy = 0, row = first; dy < ss; dy++, row += sw) {
+        for (let q = row; q < row + ss; q++) {
+          const t = top[q];
+          const c = t >>> 24 === 255 ? t : t === 0 ? bottom[q] : 0;
+          if (c >>> 24 === 255) {
+            r += c & 255;
+            g += (c >>> 8) & 255;
+            b += (c >>> 16) & 255;
+            plain++;
+          } else if (c === 0 && t === 0) empty++;
         }
       }
-      const o = 4 * (y * width + x);
-      if (opaque) {
-        const keep = 1 - a / (255 * n);
-        out[o] = (r / (255 * n) + br * keep + 0.5) | 0;
-        out[o + 1] = (g / (255 * n) + bg * keep + 0.5) | 0;
-        out[o + 2] = (b / (255 * n) + bb * keep + 0.5) | 0;
+      if (empty === n) continue;
+      if (plain === n) {
+        out[o] = ((r + half) / n) | 0;
+        out[o + 1] = ((g + half) / n) | 0;
+        out[o + 2] = ((b + half) / n) | 0;
         out[o + 3] = 255;
-      } else if (a > 0) {
-        out[o] = (r / a + 0.5) | 0;
-        out[o + 1] = (g / a + 0.5) | 0;
-        out[o + 2] = (b / a + 0.5) | 0;
-        out[o + 3] = (a / n + 0.5) | 0;
+        continue;
       }
+      blendPixel(below, above, first, sw, ss, out, o, opaque, br, bg, bb);
     }
   }
   return { width, height, data: out };
+}
+
+/**
+ * The default supersampling (2), unrolled: the four samples of each layer read as words. True when the pixel is
+ * done: all four empty (left as background), or all four opaque in one layer (their mean written); false when
+ * it needs the full blend.
+ */
+function quadDone(top: Uint32Array, bottom: Uint32Array, first: number, sw: number, out: Uint8Array, o: number): boolean {
+  let w0 = top[first], w1 = top[first + 1], w2 = top[first + sw], w3 = top[first + sw + 1];
+  if ((w0 | w1 | w2 | w3) === 0) {
+    w0 = bottom[first];
+    w1 = bottom[first + 1];
+    w2 = bottom[first + sw];
+    w3 = bottom[first + sw + 1];
+    if ((w0 | w1 | w2 | w3) === 0) return true;
+  }
+  if ((w0 & w1 & w2 & w3) >>> 24 !== 255) return false;
+  out[o] = ((w0 & 255) + (w1 & 255) + (w2 & 255) + (w3 & 255) + 2) >> 2;
+  out[o + 1] = (((w0 >>> 8) & 255) + ((w1 >>> 8) & 255) + ((w2 >>> 8) & 255) + ((w3 >>> 8) & 255) + 2) >> 2;
+  out[o + 2] = (((w0 >>> 16) & 255) + ((w1 >>> 16) & 255) + ((w2 >>> 16) & 255) + ((w3 >>> 16) & 255) + 2) >> 2;
+  out[o + 3] = 255;
+  return true;
+}
+
+/** One output pixel from its ss × ss samples starting at sample `first`: premultiplied source-over, box filter, background. */
+function blendPixel(
+  below: Uint8Array,
+  above: Uint8Array,
+  first: number,
+  sw: number,
+  ss: number,
+  out: Uint8Array,
+  o: number,
+  opaque: boolean,
+  br: number,
+  bg: number,
+  bb: number,
+): void {
+  const n = ss * ss;
+  // Sums in 0..255² units: colour·α of the top plus the bottom's colour·α·(1 − α_top) (premultiplied source-over).
+  let a = 0, r = 0, g = 0, b = 0;
+  for (let dy = 0; dy < ss; dy++) {
+    let s = 4 * (first + dy * sw);
+    for (let dx = 0; dx < ss; dx++, s += 4) {
+      const at = above[s + 3];
+      const ab = below[s + 3];
+      if (at === 0 && ab === 0) continue;
+      const wb = ab * (255 - at) * INV255;
+      a += at + wb;
+      r += above[s] * at + below[s] * wb;
+      g += above[s + 1] * at + below[s + 1] * wb;
+      b += above[s + 2] * at + below[s + 2] * wb;
+    }
+  }
+  if (opaque) {
+    const keep = 1 - a / (255 * n);
+    out[o] = (r / (255 * n) + br * keep + 0.5) | 0;
+    out[o + 1] = (g / (255 * n) + bg * keep + 0.5) | 0;
+    out[o + 2] = (b / (255 * n) + bb * keep + 0.5) | 0;
+    out[o + 3] = 255;
+  } else if (a > 0) {
+    out[o] = (r / a + 0.5) | 0;
+    out[o + 1] = (g / a + 0.5) | 0;
+    out[o + 2] = (b / a + 0.5) | 0;
+    out[o + 3] = (a / n + 0.5) | 0;
+  }
 }
 
 const INV255 = 1 / 255;

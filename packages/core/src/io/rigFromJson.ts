@@ -15,6 +15,8 @@ export interface LoadedRig {
   readonly skeleton: Skeleton;
   /** Loop cuts for picking, `[a0, b0, ...]` triangulation vertex ids (empty when the file has none). */
   readonly loopCuts: Uint32Array;
+  /** The main piece's cuts (`cuts`), each `[x0, y0, ...]` image pixels; empty when the file has none. */
+  readonly cuts: readonly Float64Array[];
   /** Every piece, the top level first (`pieces[0]` holds the same mesh, skeleton and cuts as above). */
   readonly pieces: readonly { readonly mesh: ClassifiedMesh; readonly skeleton: Skeleton; readonly loopCuts: Uint32Array }[];
 }
@@ -37,7 +39,9 @@ export function rigFromJson(value: unknown, name = 'rig'): LoadedRig {
   const main = readPiece(rig, '', fail);
   const extra = rig.pieces === undefined ? [] : Array.isArray(rig.pieces) ? rig.pieces : fail('"pieces" must be a list');
   const pieces = [main, ...extra.map((piece: unknown, i: number) => (isObject(piece) ? readPiece(piece, `pieces[${i}].`, fail) : fail(`"pieces[${i}]" must be an object`)))];
-  return { width, height, mesh: main.mesh, skeleton: main.skeleton, loopCuts: main.loopCuts, pieces };
+  const cutList = rig.cuts === undefined ? [] : Array.isArray(rig.cuts) ? rig.cuts : fail('"cuts" must be [[[x, y], ...], ...]');
+  const cuts = cutList.map((cut: unknown, c: number) => readPoints(cut) ?? fail(`"cuts[${c}]" must be [[x, y], ...]`));
+  return { width, height, mesh: main.mesh, skeleton: main.skeleton, loopCuts: main.loopCuts, cuts, pieces };
 }
 
 /** Reads one piece's triangulation, skeleton and loop cuts (the top level, or an entry of `pieces`). */

@@ -45,6 +45,11 @@ export interface RigJson {
    * is thinnest, away from the picked bone (extension).
    */
   loopCuts?: [number, number][];
+  /**
+   * The cuts made into the main piece (from `--cuts` and the drawing's inner lines), each the centre line of a slit
+   * `[[x, y], ...]`; a notch's first point is its mouth on the contour (extension; absent when there is none).
+   */
+  cuts?: [number, number][][];
   /** The character's other pieces (with `--pieces`), largest first, each laid out as the top level (extension). */
   pieces?: RigPieceJson[];
   /**

@@ -21,6 +21,7 @@ export function rigToJson(rig: Rig): RigJson {
     skeleton: main.skeleton,
     loopCuts: main.loopCuts,
   };
+  if (rig.cuts?.length) json.cuts = rig.cuts.map(toPoints);
   const others = (rig.pieces ?? []).slice(1);
   if (others.length > 0) json.pieces = others.map(pieceToJson);
   if (rig.attachments?.length) {

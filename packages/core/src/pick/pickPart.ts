@@ -1,8 +1,7 @@
 import type { ClassifiedMesh, PickedPart, Skeleton } from '../types.ts';
-import { JointKind } from '../types.ts';
 import { HoneError } from '../errors.ts';
-import { locateTriangle } from './locateTriangle.ts';
-import { partRegion } from './partRegion.ts';
+import { segmentParameter } from '../math/segmentParameter.ts';
+import { pickBonePart } from './pickBonePart.ts';
 
 /**
  * Picks the part a click at (x, y) moves, by the paper's rule (PAPER.md §4).
@@ -42,27 +41,7 @@ export function pickPart(skeleton: Skeleton, mesh: ClassifiedMesh, x: number, y:
   let bone = nearestCandidate(skeleton, x, y);
   const fallback = bone < 0;
   if (fallback) bone = nearestBone(skeleton, x, y);
-  const { bones, joints, jointKinds } = skeleton;
-  const a = bones[2 * bone];
-  const b = bones[2 * bone + 1];
-  const da = Math.hypot(joints[2 * a] - x, joints[2 * a + 1] - y);
-  const db = Math.hypot(joints[2 * b] - x, joints[2 * b + 1] - y);
-  let pivotJoint = da >= db ? a : b;
-  if (da === db && jointKinds[a] === JointKind.end && jointKinds[b] !== JointKind.end) pivotJoint = b;
-  const tipJoint = pivotJoint === a ? b : a;
-  const pivotTriangle = jointTriangle(skeleton, mesh, pivotJoint);
-  const tipTriangle = jointTriangle(skeleton, mesh, tipJoint);
-  const triangles = partRegion(
-    mesh,
-    pivotTriangle,
-    tipTriangle,
-    joints[2 * pivotJoint],
-    joints[2 * pivotJoint + 1],
-    joints[2 * tipJoint],
-    joints[2 * tipJoint + 1],
-    cuts,
-  );
-  return { bone, pivotJoint, tipJoint, triangles, fallback };
+  return pickBonePart(skeleton, mesh, bone, x, y, fallback, cuts);
 }
 
 /** The candidate bone (both dot products ≥ 0) with the shortest perpendicular from (x, y), or -1. */
@@ -100,8 +79,7 @@ function nearestBone(skeleton: Skeleton, x: number, y: number): number {
     const ay = joints[2 * bones[2 * k] + 1];
     const ex = joints[2 * bones[2 * k + 1]] - ax;
     const ey = joints[2 * bones[2 * k + 1] + 1] - ay;
-    const lengthSquared = ex * ex + ey * ey;
-    const s = lengthSquared > 0 ? Math.min(1, Math.max(0, ((x - ax) * ex + (y - ay) * ey) / lengthSquared)) : 0;
+    const s = segmentParameter(x, y, ax, ay, ex, ey);
     const distance = Math.hypot(x - ax - s * ex, y - ay - s * ey);
     if (distance < bestDistance) {
       bestDistance = distance;
@@ -109,12 +87,4 @@ function nearestBone(skeleton: Skeleton, x: number, y: number): number {
     }
   }
   return best;
-}
-
-/** The triangle holding joint `j`: the skeleton's own answer, or located by the joint's position when it is -1. */
-function jointTriangle(skeleton: Skeleton, mesh: ClassifiedMesh, j: number): number {
-  const t = j < skeleton.jointTriangles.length ? skeleton.jointTriangles[j] : -1;
-  const triangleCount = mesh.triangles.length / 3;
-  if (t >= 0 && t < triangleCount) return t;
-  return locateTriangle(mesh.vertices, mesh.triangles, skeleton.joints[2 * j], skeleton.joints[2 * j + 1]);
 }

@@ -7,6 +7,7 @@ import { HoneError } from '../errors.ts';
 import { rigPiece } from './rigPiece.ts';
 import { splitPieces } from './splitPieces.ts';
 import type { PieceAttachment } from './attachPiece.ts';
+import { findInnerLines } from '../cuts/findInnerLines.ts';
 
 /** Options for the whole pipeline, merged over complete defaults. */
 export interface RigOptions {
@@ -21,11 +22,9 @@ export interface RigOptions {
   /**
    * Honour the shape's holes: the CDT leaves them empty, so the axis and the skeleton go round each hole (a
    * loop, cut for picking where it is thinnest: `findLoopCuts`), and a hand on the hip is not fused to the body
-   * through triangles that are not in the picture. Default false, for now: the whole pipeline handles holes
-   * (`refineMesh` meshes every ring, `buildBoneHierarchy` cuts each loop at the bone farthest from the root),
-   * but the skeleton checks and the measured figures of the shared pictures are still pinned to the paper's
-   * outer-contour-only CDT; flipping the default is the next step.
-   * With false the CDT is the paper's outer-contour-only one, exactly as before.
+   * through triangles that are not in the picture. Default true: the whole pipeline handles holes
+   * (`refineMesh` meshes every ring, `buildBoneHierarchy` cuts each loop at the bone farthest from the root).
+   * With false the CDT is the paper's outer-contour-only one (holes triangulated over as if filled).
    */
   readonly holes?: boolean;
   /** Smallest hole honoured, in square pixels of its simplified polygon; smaller ones are filled. Default 3 (one-pixel holes are noise). */
@@ -40,6 +39,19 @@ export interface RigOptions {
   readonly pieces?: boolean;
   /** With `pieces`: pieces smaller than this fraction of the largest piece's area are specks and dropped. Default 0.02. */
   readonly minPieceArea?: number;
+  /**
+   * Cut strokes, each a polyline `[x0, y0, x1, y1, ...]` in image pixels: where one runs inside the shape it becomes
+   * a slit of the CDT (`placeCuts`), so the part it outlines (an arm drawn over the body) becomes a limb of its own.
+   * Default none: the paper's pipeline exactly.
+   */
+  readonly cuts?: readonly Float64Array[];
+  /**
+   * Find the lines drawn inside the silhouette of a line drawing (`findInnerLines`) and use them as cuts too.
+   * Only for the `'ink'` mask method (drawings on paper); default true.
+   */
+  readonly innerLines?: boolean;
+  /** A cut's end at most this many pixels from the outline is joined to it (see `placeCuts`). Default max(8, 2 × mean polygon edge), raised to reach inner lines. */
+  readonly cutSnap?: number;
 }
 
 /** One separate piece of the character (the main body, a detached hat or sword), all in image pixels. */
@@ -60,13 +72,15 @@ export interface RigPiece {
   readonly loopCuts: Uint32Array;
   /** The piece's area in square pixels (polygon minus holes). */
   readonly area: number;
+  /** The centre lines of the cuts made into this piece (`placeCuts`), `[x0, y0, ...]` image pixels each; empty without cuts. */
+  readonly cuts: readonly Float64Array[];
 }
 
 /**
  * Everything the pipeline found for one character, all in image pixels (origin top-left, y down). The
  * piece fields (contours, polygon, holes, mesh, axis, skeleton, loopCuts) are the MAIN piece's: the mesh
  * is the contour-only CDT that pick works on (vertices: the polygon's points, then each hole's); holes are
- * empty unless `holes: true`; `loopCuts` go to `pickPart` (empty: it cuts each loop where it is thinnest).
+ * the holes honoured (none with `holes: false`); `loopCuts` go to `pickPart` (empty: it cuts each loop where it is thinnest).
  */
 export interface Rig extends Omit<RigPiece, 'area'> {
   /** Picture (or canvas) width in pixels. */
@@ -81,6 +95,8 @@ export interface Rig extends Omit<RigPiece, 'area'> {
   readonly pieces: readonly RigPiece[];
   /** Pieces attached to bones of other pieces (`attachPiece`); empty as built. */
   readonly attachments: readonly PieceAttachment[];
+  /** With `pieces`: the mask of every piece kept (specks dropped), what posing all the pieces draws from (`posePieces`). */
+  readonly piecesMask?: Mask;
 }
 
 /** Stage timings in milliseconds, filled in by `buildRig` when given. */
@@ -112,13 +128,14 @@ export function buildRig(picture: Picture, options: RigOptions = {}, timings?: R
   const maskOptions: MaskOptions = options.pieces ? { ...options.mask, keepPieces: true, minPieceArea: options.minPieceArea ?? options.mask?.minPieceArea } : (options.mask ?? {});
   const { mask, method } = computeMask(picture, maskOptions);
   t = lap(timings, 'mask', t);
+  const cutOptions = withInnerLines(picture, mask, method, options);
   if (!options.pieces) {
-    const main = rigPiece(traceContours(mask), options, timings, t);
+    const main = rigPiece(traceContours(mask), cutOptions, timings, t);
     return rigOf(picture.width, picture.height, method, [main], mask);
   }
   const masks = splitPieces(mask);
-  const pieces = masks.map((pieceMask, i) => rigPiece(traceContours(pieceMask), options, i === 0 ? timings : undefined, t));
-  return rigOf(picture.width, picture.height, method, pieces, masks[0]);
+  const pieces = masks.map((pieceMask, i) => rigPiece(traceContours(pieceMask), cutOptions, i === 0 ? timings : undefined, t));
+  return { ...rigOf(picture.width, picture.height, method, pieces, masks[0]), piecesMask: mask };
 }
 
 /**
@@ -142,9 +159,18 @@ export function buildRigFromStroke(
 
 function rigOf(width: number, height: number, source: Rig['source'], pieces: RigPiece[], mask: Mask | undefined): Rig {
   const main = pieces[0];
-  const { contours, polygon, holes, mesh, axis, skeleton, loopCuts } = main;
-  const rig: Rig = { width, height, source, contours, polygon, holes, mesh, axis, skeleton, loopCuts, pieces, attachments: [] };
+  const { contours, polygon, holes, mesh, axis, skeleton, loopCuts, cuts } = main;
+  const rig: Rig = { width, height, source, contours, polygon, holes, mesh, axis, skeleton, loopCuts, cuts, pieces, attachments: [] };
   return mask ? { ...rig, mask } : rig;
+}
+
+/** The options with the drawing's inner lines added to its cuts (ink drawings, unless `innerLines: false`). */
+function withInnerLines(picture: Picture, mask: Mask, method: MaskMethod, options: RigOptions): RigOptions {
+  if (method !== 'ink' || options.innerLines === false) return options;
+  const inner = findInnerLines(picture, mask);
+  if (inner.lines.length === 0) return options;
+  const cutSnap = Math.max(options.cutSnap ?? 0, inner.gap + 4);
+  return { ...options, cuts: [...(options.cuts ?? []), ...inner.lines], cutSnap };
 }
 
 function now(): number {

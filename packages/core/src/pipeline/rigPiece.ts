@@ -8,6 +8,7 @@ import { buildSkeleton } from '../skeleton/buildSkeleton.ts';
 import { findLoopCuts } from '../pick/findLoopCuts.ts';
 import { signedArea } from '../math/polygonArea.ts';
 import { isHoneError } from '../errors.ts';
+import { placeCuts } from '../cuts/placeCuts.ts';
 
 /** Default smallest hole honoured, in square pixels: a one-pixel hole (area 2 on pixel centres) is noise. */
 export const defaultMinHoleArea = 3;
@@ -16,13 +17,16 @@ export const defaultMinHoleArea = 3;
  * Runs the per-piece part of the pipeline on one piece's traced contours: polygon → CDT (honouring holes)
  * → chordal axis → skeleton, plus the loop cuts of its holes.
  *
- * Holes (with `options.holes`, default false) are simplified like the outer contour; a hole is left out (its
+ * Holes (unless `options.holes` is false) are simplified like the outer contour; a hole is left out (its
  * area triangulated as if filled) when its polygon has under 3 points or less than `minHoleArea` square
  * pixels, when it shares a point with the outer polygon or a hole already taken (a one-pixel wall), or when
  * the CDT cannot honour it (its simplified outline crosses another ring): then holes are added one at a time
  * and each one that makes the CDT fail is dropped. `holes` of the result lists exactly the holes used.
  * `loopCuts` holds the cuts the user asked for (`options.loopCuts` points inside this piece, see `findLoopCuts`),
  * else nothing: picking then cuts each loop itself (`partRegion`).
+ * Cuts (`options.cuts`) are placed on the simplified polygon by `placeCuts`: a cut joined to the outline is a thin
+ * notch of the outer polygon (the mesh stays one ring, a tree), a floating one a thin hole honoured like the
+ * others (whatever `options.holes` says); `cuts` of the result lists the centre lines used.
  * @param contours The piece's traced outer contour and holes (image pixels).
  * @param options The pipeline options (`detail`, `holes`, `minHoleArea`, `loopCuts`, `skeleton`).
  * @param timings Filled with the stage times in milliseconds when given.
@@ -32,8 +36,11 @@ export const defaultMinHoleArea = 3;
  */
 export function rigPiece(contours: ContourSet, options: RigOptions, timings?: RigTimings, t = now()): RigPiece {
   const detail = options.detail ?? 0.5;
-  const polygon = simplifyContour(contours.outer, { detail });
-  const candidates = options.holes !== true ? [] : candidateHoles(polygon, contours.holes, detail, options.minHoleArea ?? defaultMinHoleArea);
+  // Cuts (RigOptions.cuts, inner lines) become thin notches of the polygon or thin holes (`placeCuts`); none: as before.
+  const placed = placeCuts(simplifyContour(contours.outer, { detail }), options.cuts ?? [], options.cutSnap === undefined ? {} : { snap: options.cutSnap });
+  const polygon = placed.polygon;
+  const traced = options.holes === false ? [] : candidateHoles(polygon, contours.holes, detail, options.minHoleArea ?? defaultMinHoleArea);
+  const candidates = placed.holes.length ? [...traced, ...placed.holes] : traced;
   t = lap(timings, 'contour', t);
   const { holes, triangulated } = triangulateHoles(polygon, candidates);
   const mesh = classifyTriangles(triangulated);
@@ -44,7 +51,9 @@ export function rigPiece(contours: ContourSet, options: RigOptions, timings?: Ri
   const near = holes.length > 0 && options.loopCuts ? pointsInside(options.loopCuts, polygon.points) : null;
   const loopCuts = near && near.length > 0 ? findLoopCuts(mesh, near) : new Uint32Array(0);
   lap(timings, 'skeleton', t);
-  return { contours, polygon, holes, mesh, axis, skeleton, loopCuts, area: ringArea(polygon) - holes.reduce((sum, h) => sum + ringArea(h), 0) };
+  // The cuts used: every notch, and the floating slits whose thin hole the CDT honoured.
+  const cuts = placed.cuts.filter((cut) => !placed.holeCuts.includes(cut) || holes.includes(placed.holes[placed.holeCuts.indexOf(cut)]));
+  return { contours, polygon, holes, mesh, axis, skeleton, loopCuts, cuts, area: ringArea(polygon) - holes.reduce((sum, h) => sum + ringArea(h), 0) };
 }
 
 /** The simplified holes big enough to honour that share no point with the outer polygon or each other. */

@@ -61,14 +61,19 @@ export function douglasPeuckerClosed(points: Float64Array, tolerance: number): U
   return out;
 }
 
-/** Squared distance from (px, py) to the segment from (ax, ay) to (bx, by). */
+/**
+ * Squared distance from (px, py) to the segment from (ax, ay) to (bx, by). Computed from differences only, so that
+ * a translated or quarter-turned outline gets bit-identical distances (and Douglas–Peucker the same choices).
+ */
 function segmentDistance2(px: number, py: number, ax: number, ay: number, bx: number, by: number): number {
   const dx = bx - ax;
   const dy = by - ay;
+  const qx = px - ax;
+  const qy = py - ay;
   const len2 = dx * dx + dy * dy;
-  let t = len2 > 0 ? ((px - ax) * dx + (py - ay) * dy) / len2 : 0;
+  let t = len2 > 0 ? (qx * dx + qy * dy) / len2 : 0;
   t = t < 0 ? 0 : t > 1 ? 1 : t;
-  const ex = ax + t * dx - px;
-  const ey = ay + t * dy - py;
+  const ex = t * dx - qx;
+  const ey = t * dy - qy;
   return ex * ex + ey * ey;
 }

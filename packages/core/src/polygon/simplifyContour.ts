@@ -6,6 +6,7 @@ import { findEdgeConflicts } from './findEdgeConflicts.ts';
 import { refineUntilSimple } from './refineUntilSimple.ts';
 import { resampleEvenly } from './resampleEvenly.ts';
 import { separateRepeatedPoints } from './separateRepeatedPoints.ts';
+import { canonicalStart } from './canonicalStart.ts';
 
 /** Options of `simplifyContour`. */
 export interface SimplifyOptions {
@@ -18,14 +19,23 @@ export interface SimplifyOptions {
  * (edges of nearly equal length), simple, without duplicate points or points on other edges.
  *
  * Steps, all driven by `detail` = d in [0, 1]:
+ * 0. The outline is made to start at a point chosen from its geometry (`canonicalStart`: the point farthest
+ *    from its centroid), so that a translated or turned outline gives the same polygon, moved.
  * 1. Zero-width parts (a 1-pixel neck or spur, whose points the tracer passes twice) are opened by a
  *    fifth of a pixel (`separateRepeatedPoints`), so the outline is a simple polygon.
  * 2. Pixel staircase noise is removed by Douglas–Peucker with tolerance `1 − d / 2` pixels (0.75 at d = 0.5).
- * 3. The result is resampled at equal arc length with edge length
- *    `L = clamp(s · min(√A / 28, w / 3), 1, 8 · s)`, where `s = 2^(1 − 2d)` (2, 1, ½ at d = 0, ½, 1),
- *    A is the enclosed area and `w = 2A / perimeter` the shape's mean width (a stick figure's limb
- *    width): edges follow the size of the shape but stay well below the width of its limbs, so the
- *    chordal axis still sees thin limbs.
+ * 3. The edge length is `L = max(s · min(√A / 28, w / 3), 1)`, where `s = 2^(1 − 2d)` (2, 1, ½ at d = 0, ½, 1),
+ *    A is the enclosed area and `w = 2A / perimeter` the shape's mean width (a stick figure's limb width; the
+ *    perimeter of step 2's polyline): edges follow the size of the shape but stay well below the width of its
+ *    limbs, so the chordal axis still sees thin limbs. No cap in pixels: the picture scaled ×2 is sampled as
+ *    the original scaled (about as many points), which a cap would break for big shapes.
+ * 3b. Where `L / 3` exceeds step 2's tolerance, Douglas–Peucker runs again from the traced outline with tolerance
+ *    `L / 3`: what counts as noise then grows with the shape, so the picture scaled ×2 is smoothed as the original,
+ *    scaled (a 1 px notch at ×1 and its 2 px copy at ×2, a sprite's toe, go alike), and its polyline is as long
+ *    (about as many points; with the pixel tolerance alone the ×2 polyline keeps more of its 2-pixel staircase, is
+ *    6–8 % longer, and the samples drift along it). A detail within a third of an edge is below the sampling anyway.
+ *    The two tolerances meet at `L` = 2.25 px at d = ½ (about a kenney sprite's), so the switch is continuous.
+ * 3c. The polyline is resampled at equal arc length, `round(perimeter / L)` edges.
  * 4. Wherever the resampled polygon is not simple (crossing or touching edges, a point on another edge
  *    or closer than 1e-6 px to it, a zero-length edge), the source points its conflicting edges replaced
  *    are given back until it is (`refineUntilSimple`).
@@ -55,10 +65,14 @@ export function simplifyContour(contour: Contour, options: SimplifyOptions = {})
   if (Math.abs(area) <= 1e-9 * diagonal2(input)) {
     throw new HoneError('TOO_FEW_POINTS', 'the contour encloses no area (a single pixel or a line)');
   }
-  const source = snapToGrid(separateRepeatedPoints(input));
-  let kept = douglasPeuckerClosed(source, 1 - detail / 2);
-  if (kept.length < 3) kept = Uint32Array.from({ length: n }, (_, i) => i);
-  const length = edgeLength(source, kept, Math.abs(area), detail);
+  // Start where the shape says, not where the tracer began: translating or turning the picture then gives the
+  // same polygon, moved (Douglas–Peucker and the resampling both depend on the start).
+  const source = snapToGrid(separateRepeatedPoints(rotateOutline(input, canonicalStart(input))));
+  const pixelKept = keptOrAll(douglasPeuckerClosed(source, 1 - detail / 2), n);
+  const length = edgeLength(source, pixelKept, Math.abs(area), detail);
+  // Noise grows with the shape (step 3b): a third of an edge, once that exceeds the pixel tolerance.
+  const tolerance = length / 3;
+  const kept = tolerance > 1 - detail / 2 ? keptOrAll(douglasPeuckerClosed(source, tolerance), n) : pixelKept;
   // A coarse edge length can fold a small shape flat: halve it until the result is sound.
   for (let l = length; l >= 0.25; l /= 2) {
     const outline = resampleEvenly(source, kept, l);
@@ -71,6 +85,19 @@ export function simplifyContour(contour: Contour, options: SimplifyOptions = {})
   throw new HoneError('SELF_CROSSING_STROKE', 'the contour crosses itself and could not be made a simple polygon');
 }
 
+/** Douglas–Peucker's kept indices, or all `n` points when it kept fewer than 3 (a tiny shape). */
+function keptOrAll(kept: Uint32Array, n: number): Uint32Array {
+  return kept.length >= 3 ? kept : Uint32Array.from({ length: n }, (_, i) => i);
+}
+
+/** The closed outline started at point `start` instead of point 0, order kept (a new array). */
+function rotateOutline(points: Float64Array, start: number): Float64Array {
+  const out = new Float64Array(points.length);
+  out.set(points.subarray(2 * start));
+  out.set(points.subarray(0, 2 * start), points.length - 2 * start);
+  return out;
+}
+
 /** The detail scheme's edge length in pixels (see `simplifyContour`). */
 function edgeLength(points: Float64Array, kept: Uint32Array, area: number, detail: number): number {
   let perimeter = 0;
@@ -81,8 +108,8 @@ function edgeLength(points: Float64Array, kept: Uint32Array, area: number, detai
   }
   const s = 2 ** (1 - 2 * detail);
   const meanWidth = (2 * area) / perimeter;
-  const wanted = s * Math.min(Math.sqrt(area) / 28, meanWidth / 3);
-  return Math.min(Math.max(wanted, 1), 8 * s);
+  // No cap in pixels: a cap would sample a big shape more finely than its half-size copy, scaled.
+  return Math.max(s * Math.min(Math.sqrt(area) / 28, meanWidth / 3), 1);
 }
 
 /** At least 3 points, the same orientation as the input and a tenth of its area or more. */

@@ -27,10 +27,14 @@ const migrations: Record<number, Migration> = {
       animation: v.timeline ?? null,
     };
   },
+  // Version 2 added joint limits, ARAP pins (and pin anchors in the animation), cut strokes, and typed skeleton
+  // edits, then (before its release) the holes / inner-lines / pieces switches, piece attachments and changed part
+  // depths, all optional: a version 1 file is a version 2 file without them. Version 1 wrote `skeletonEdits: []`.
+  1: (v) => ({ ...v, version: 2 }),
 };
 
 /**
- * Brings a parsed project file of any known version up to the current one, step by step (0 → 1 → ...).
+ * Brings a parsed project file of any known version up to the current one, step by step (0 → 1 → 2 ...).
  * Only the shape is migrated; `parseProject` validates the result against the current schema.
  * @param value The parsed JSON.
  * @returns A plain object in the current version's shape (a new object; `value` is not modified).

@@ -1,9 +1,10 @@
 import type { TriMesh } from '../types.ts';
-import { HoneError } from '../errors.ts';
-import { splitContourEdges } from './splitContourEdges.ts';
-import { interiorPoints } from './interiorPoints.ts';
+import { HoneError, isHoneError } from '../errors.ts';
+import { splitContourEdges, type SplitContour } from './splitContourEdges.ts';
+import { interiorPoints, type InteriorPoints } from './interiorPoints.ts';
 import { triangulateSteiner } from './triangulateSteiner.ts';
 import { contourRings } from './contourRings.ts';
+import { meshSpacing } from './meshSpacing.ts';
 
 /**
  * The mesh that deforms: a refined triangulation of the contour polygon, linked to the paper's contour CDT.
@@ -33,15 +34,18 @@ export interface DeformationMesh extends TriMesh {
 /** Options of {@link refineMesh}, merged over complete defaults. */
 export interface RefineOptions {
   /**
-   * Linear density relative to the contour's resolution: interior points are spaced
-   * `mean contour edge length / density` pixels apart, so the vertex count grows as `density²`.
-   * Default 1: triangles the size of the contour's edges (about 2,300 vertices on a 500 px drawing such as
-   * char1, 500 on an 80×110 px sprite); density 3 gives about 20,000 on char1. Range (0, 20].
+   * Linear density: interior points are spaced `meshSpacing(cdt, density)` pixels apart, a length taken from the
+   * shape's area and mean width (not from its contour's sampling, so the polygon's detail does not change the mesh),
+   * divided by `density`; the vertex count grows as `density²`. Default 1: about 1,000 vertices on an 80×110 px
+   * sprite, 3,000 on a 500 px drawing such as char1; density 2.7 gives about 20,000 on char1. Range (0, 20].
    */
   readonly density?: number;
   /** Largest vertex count accepted (the estimate from area and spacing is checked first). Default 200,000. */
   readonly maxVertices?: number;
 }
+
+/** How many times the contour's split is coarsened (×2 each) when the refined CDT cannot be constrained. */
+const RETRIES = 3;
 
 /** Interior points stay this fraction of the spacing away from the contour, so no triangle is a sliver. */
 const MARGIN = 0.5;
@@ -49,10 +53,11 @@ const MARGIN = 0.5;
 /**
  * Refines the contour CDT into a well-shaped deformation mesh covering exactly the same polygon (holes stay empty).
  *
- * Interior points are a hexagonal grid of spacing `h` (equilateral triangles in the bulk), dropped where
- * closer than `h / 2` to the contour; contour edges longer than `1.5 h` are split evenly. All points are
- * triangulated by delaunator, every contour (sub)edge is constrained by Constrainautor, and the
- * triangles outside the polygon are dropped. The grid is anchored at the image origin, so the mesh does
+ * Interior points are a hexagonal grid of spacing `h` = `meshSpacing(cdt, density)` (equilateral triangles in the
+ * bulk), dropped where closer than `h / 2` to the contour; contour edges longer than `1.5 h` are split evenly. All
+ * points are triangulated by delaunator, every contour (sub)edge is constrained by Constrainautor, and the
+ * triangles outside the polygon are dropped. Where Constrainautor fails on an edge split into a long run of points
+ * collinear only up to rounding, the contour is split half as finely (up to 3 times) and the mesh built again. The grid is anchored at the image origin, so the mesh does
  * not depend on the CDT's triangle order. The rings (outline, holes) are read off the CDT's boundary edges
  * (`contourRings`), so a CDT with holes works as one without.
  *
@@ -63,7 +68,7 @@ const MARGIN = 0.5;
  * @returns The refined mesh with `cdtTriangle` linking each vertex to the CDT.
  * @throws HoneError `BAD_ARGUMENT` for a density that is not in (0, 20] or a mesh over `maxVertices`;
  *   `TRIANGULATION_FAILED` when the CDT is empty, its boundary edges do not make rings of consecutive ids,
- *   or the contour cannot be constrained.
+ *   or the contour cannot be constrained even split 8 times more coarsely.
  * @example const deformation = refineMesh(rig.mesh); deformation.cdtTriangle[v] // CDT triangle of vertex v
  */
 export function refineMesh(cdt: TriMesh, options: RefineOptions = {}): DeformationMesh {
@@ -73,14 +78,25 @@ export function refineMesh(cdt: TriMesh, options: RefineOptions = {}): Deformati
   const n = cdt.vertices.length >> 1;
   if (n < 3 || cdt.triangles.length === 0) throw new HoneError('TRIANGULATION_FAILED', 'the contour CDT has no triangle to refine');
   const starts = contourRings(cdt);
-  const { perimeter, area } = ringMeasures(cdt.vertices, starts);
-  const spacing = perimeter / n / density;
+  const { spacing, area } = meshSpacing(cdt, density, starts);
   const estimate = n + area / (0.866 * spacing * spacing);
   if (estimate > maxVertices) {
     throw new HoneError('BAD_ARGUMENT', `density ${density} would make about ${Math.round(estimate)} vertices; the limit is ${maxVertices}`);
   }
-  const boundary = splitContourEdges(cdt, spacing, starts);
   const inner = interiorPoints(cdt, spacing, MARGIN * spacing, starts);
+  // Constrainautor can fail on long runs of split points that are collinear only up to rounding (a polygon whose
+  // edges are many spacings long): the contour is then split half as finely, and again, before giving up.
+  for (let tries = 0; ; tries++) {
+    try {
+      return assemble(cdt, n, splitContourEdges(cdt, spacing * 2 ** tries, starts), inner, spacing);
+    } catch (error) {
+      if (tries === RETRIES || !isHoneError(error) || error.code !== 'TRIANGULATION_FAILED') throw error;
+    }
+  }
+}
+
+/** The refined mesh from the CDT's points, the split contour and the interior points. */
+function assemble(cdt: TriMesh, n: number, boundary: SplitContour, inner: InteriorPoints, spacing: number): DeformationMesh {
   const boundaryVertexCount = n + (boundary.points.length >> 1);
   const total = boundaryVertexCount + (inner.points.length >> 1);
   const vertices = new Float64Array(2 * total);
@@ -93,21 +109,6 @@ export function refineMesh(cdt: TriMesh, options: RefineOptions = {}): Deformati
   cdtTriangle.set(inner.triangles, boundaryVertexCount);
   const mesh = triangulateSteiner(vertices, boundary.rings, boundary.insideSigns);
   return { ...mesh, cdtTriangle, boundaryVertexCount, spacing };
-}
-
-/** Total perimeter of the rings, and the area they enclose: the first ring's less the holes'. */
-function ringMeasures(points: Float64Array, starts: Uint32Array): { perimeter: number; area: number } {
-  let perimeter = 0;
-  let area = 0;
-  for (let r = 0; r + 1 < starts.length; r++) {
-    let twice = 0;
-    for (let i = starts[r], j = starts[r + 1] - 1; i < starts[r + 1]; j = i++) {
-      perimeter += Math.hypot(points[2 * i] - points[2 * j], points[2 * i + 1] - points[2 * j + 1]);
-      twice += points[2 * j] * points[2 * i + 1] - points[2 * i] * points[2 * j + 1];
-    }
-    area += (r === 0 ? 1 : -1) * Math.abs(twice) / 2;
-  }
-  return { perimeter, area: Math.max(0, area) };
 }
 
 /** Per polygon vertex, the lowest-id CDT triangle that uses it (-1 for a vertex no triangle uses). */

@@ -1,3 +1,5 @@
+import { segmentParameter } from '../math/segmentParameter.ts';
+
 /** A bucket grid over the edges of closed rings (a polygon and its holes), for "is this point near the contour?" queries. */
 export interface SegmentGrid {
   /** The rings' points `[x0, y0, ...]`, image pixels; edge i joins point i to point `next[i]`. */
@@ -98,8 +100,7 @@ function segmentDistanceSquared(points: Float64Array, i: number, j: number, x: n
   const ay = points[2 * i + 1];
   const ex = points[2 * j] - ax;
   const ey = points[2 * j + 1] - ay;
-  const lengthSquared = ex * ex + ey * ey;
-  const s = lengthSquared > 0 ? Math.min(1, Math.max(0, ((x - ax) * ex + (y - ay) * ey) / lengthSquared)) : 0;
+  const s = segmentParameter(x, y, ax, ay, ex, ey);
   const dx = x - ax - s * ex;
   const dy = y - ay - s * ey;
   return dx * dx + dy * dy;

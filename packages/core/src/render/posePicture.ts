@@ -4,6 +4,15 @@ import { dilateMask } from './dilateMask.ts';
 import { pushPullFill } from './pushPullFill.ts';
 import { renderMesh } from './renderMesh.ts';
 import { skirtMesh } from './skirtMesh.ts';
+import { fillHiddenBody } from '../cuts/fillHiddenBody.ts';
+
+/** Depth order of a posed mesh's parts (cuts: an arm drawn over the body), per triangle of the mesh. */
+export interface PoseDepth {
+  /** Per triangle, its layer: layers are drawn in ascending order, within a layer still triangles before moved ones. Default all 0. */
+  readonly layers?: Int32Array;
+  /** Per triangle, 1 when at rest it hides part of the body (a cut part): where it was, the body is filled in from around it. */
+  readonly hidesBody?: Uint8Array;
+}
 
 /** How far, in pixels, the character's cut-out reaches beyond its mask: takes anti-aliased edge pixels along. */
 const CUTOUT_RADIUS = 1;
@@ -24,6 +33,10 @@ const SKIRT_MARGIN = CUTOUT_RADIUS + 1;
  *    the background, then the still layer, then the moved layer, are composited source-over, so a moved
  *    limb goes over the body. A moved part's hinge (the pivot's triangle) stretches.
  *
+ * 4. With `depth`: triangles are drawn layer by layer (`layers`, ascending; moved over still within a layer), and
+ *    the rest place of the triangles that hide the body (`hidesBody`, a cut part) is filled from the body's own
+ *    pixels around it (push-pull restricted to the character, `fillHiddenBody`) rather than from the paper.
+ *
  * With `deformed` equal to `rest` the result is the picture itself wherever the picture is opaque or the
  * background transparent. Pixels of the mask the mesh does not reach (specks, corners cut off by the
  * polygon) stay in place.
@@ -33,11 +46,12 @@ const SKIRT_MARGIN = CUTOUT_RADIUS + 1;
  * @param rest Rest positions of the mesh `[x0, y0, ...]`, image pixels (origin top-left, y down).
  * @param deformed Deformed positions, same layout.
  * @param triangles 3 vertex ids per triangle.
+ * @param depth Optional depth order and hidden body (see above); absent: one layer, the paper's picture.
  * @returns A new picture of the same size.
  * @throws HoneError `BAD_ARGUMENT` when sizes do not match.
  * @example posePicture(picture, mask, mesh.vertices, rotatePart(mesh.vertices, mesh.triangles, part.triangles, px, py, 0.5), mesh.triangles)
  */
-export function posePicture(picture: Picture, mask: Mask, rest: Float64Array, deformed: Float64Array, triangles: Uint32Array): Picture {
+export function posePicture(picture: Picture, mask: Mask, rest: Float64Array, deformed: Float64Array, triangles: Uint32Array, depth?: PoseDepth): Picture {
   const { width, height } = picture;
   if (mask.width !== width || mask.height !== height || mask.data.length !== width * height) {
     throw new HoneError('BAD_ARGUMENT', `mask is ${mask.width}×${mask.height}, picture is ${width}×${height}`);
@@ -58,14 +72,28 @@ export function posePicture(picture: Picture, mask: Mask, rest: Float64Array, de
   }
   pushPullFill(background, width, height, outside, hole);
   const textured = { width, height, data: texture };
+  // The body's own texture, with the place a cut part hid filled in (the part itself keeps the picture's pixels).
+  const hides = depth?.hidesBody;
+  const bodyTextured = hides ? { width, height, data: new Uint8ClampedArray(texture) } : textured;
+  if (hides) {
+    const hidden = coverage(mesh.rest, ownedBy(mesh.triangles, mesh.owners, hides), width, height);
+    fillHiddenBody(picture.data, [background, bodyTextured.data], width, height, hole, hidden);
+  }
   const moved = movedTriangles(rest, deformed, triangles);
-  // Still parts, then moved parts, each in its own layer where the first triangle to reach a pixel wins
-  // (mesh before skirt): overlaps never blend twice, and a moved limb goes over the body.
-  for (const layerMoved of [0, 1]) {
-    const layer = { width, height, data: new Uint8ClampedArray(width * height * 4) };
-    const order = drawOrder(mesh.triangles, mesh.owners, moved, triangles.length / 3, layerMoved);
-    renderMesh(textured, mesh.rest, mesh.deformed, order, layer, new Uint8Array(width * height));
-    compositeOver(background, layer.data);
+  const layers = depth?.layers ?? new Int32Array(triangles.length / 3);
+  const none = new Uint8Array(triangles.length / 3);
+  // Layer by layer, still parts then moved parts (then, within those, the cut parts), each drawn apart where the
+  // first triangle to reach a pixel wins (mesh before skirt): overlaps never blend twice, a moved limb goes over the body.
+  for (const level of [...new Set(layers)].sort((a, b) => a - b)) {
+    for (const layerMoved of [0, 1]) {
+      for (const cutPart of hides ? [0, 1] : [0]) {
+        const layer = { width, height, data: new Uint8ClampedArray(width * height * 4) };
+        const order = drawOrder(mesh.triangles, mesh.owners, moved, triangles.length / 3, layerMoved, layers, level, hides ?? none, cutPart);
+        if (order.length === 0) continue;
+        renderMesh(cutPart ? textured : bodyTextured, mesh.rest, mesh.deformed, order, layer, new Uint8Array(width * height));
+        compositeOver(background, layer.data);
+      }
+    }
   }
   return { width, height, data: background };
 }
@@ -77,6 +105,13 @@ function coverage(positions: Float64Array, triangles: Uint32Array, width: number
   const covered = new Uint8Array(width * height);
   renderMesh(white, positions, positions, triangles, { width, height, data: new Uint8Array(width * height * 4) }, covered);
   return covered;
+}
+
+/** The triangles (skirts included) whose owning mesh triangle is flagged. */
+function ownedBy(triangles: Uint32Array, owners: Uint32Array, flags: Uint8Array): Uint32Array {
+  const out: number[] = [];
+  for (let t = 0; t < owners.length; t++) if (flags[owners[t]]) out.push(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
+  return Uint32Array.from(out);
 }
 
 /** 0/1 per mesh triangle: 1 when one of its vertices is not at rest. */
@@ -91,12 +126,16 @@ function movedTriangles(rest: Float64Array, deformed: Float64Array, triangles: U
   return moved;
 }
 
-/** The triangles of one layer (moved or still) in priority order: mesh triangles, then their skirts. */
-function drawOrder(triangles: Uint32Array, owners: Uint32Array, moved: Uint8Array, meshTriangles: number, wantMoved: number): Uint32Array {
+/** The triangles of one group (layer, moved or still, cut part or not) in priority order: mesh triangles, then their skirts. */
+function drawOrder(
+  triangles: Uint32Array, owners: Uint32Array, moved: Uint8Array, meshTriangles: number, wantMoved: number,
+  layers: Int32Array, level: number, hides: Uint8Array, wantHides: number,
+): Uint32Array {
   const out: number[] = [];
   for (const skirt of [false, true]) {
     for (let t = 0; t < owners.length; t++) {
-      if (moved[owners[t]] !== wantMoved || (t >= meshTriangles) !== skirt) continue;
+      const o = owners[t];
+      if (moved[o] !== wantMoved || layers[o] !== level || hides[o] !== wantHides || (t >= meshTriangles) !== skirt) continue;
       out.push(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
     }
   }

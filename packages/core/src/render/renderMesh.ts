@@ -184,18 +184,19 @@ function fillRows(
   const out = target.data;
   const drawn = target.drawn;
   const maxU = tw - 1, maxV = th - 1;
+  const span = maxX - minX;
   let r0 = s.e0, r1 = s.e1, r2 = s.e2;
   for (let y = minY; y <= maxY; y++, r0 += sy0, r1 += sy1, r2 += sy2) {
-    let e0 = r0, e1 = r1, e2 = r2;
-    let x = minX;
-    while (x <= maxX && !(e0 >= 0 && e1 >= 0 && e2 >= 0)) {
-      e0 += sx0; e1 += sx1; e2 += sx2; x++;
-    }
+    // A triangle is convex: the covered pixels of a row are one run, where each edge function (linear in x,
+    // exact integers) is ≥ 0. Its ends are found per edge in closed form rather than by stepping.
+    const first = Math.max(runStart(r0, sx0), runStart(r1, sx1), runStart(r2, sx2));
+    const last = Math.min(span, runEnd(r0, sx0, span), runEnd(r1, sx1, span), runEnd(r2, sx2, span));
+    if (first > last) continue;
+    let x = minX + first;
+    const end = minX + last;
     let u = map.u + dudx * (x - minX) + dudy * (y - minY);
     let v = map.v + dvdx * (x - minX) + dvdy * (y - minY);
-    // A triangle is convex: the covered pixels of a row are one run.
-    for (let o = 4 * (y * target.width + x); x <= maxX && e0 >= 0 && e1 >= 0 && e2 >= 0; x++, o += 4, u += dudx, v += dvdx) {
-      e0 += sx0; e1 += sx1; e2 += sx2;
+    for (let o = 4 * (y * target.width + x); x <= end; x++, o += 4, u += dudx, v += dvdx) {
       if (drawn !== null && drawn[o >> 2] !== 0) continue;
       const cu = u < 0 ? 0 : u > maxU ? maxU : u;
       const cv = v < 0 ? 0 : v > maxV ? maxV : v;
@@ -234,6 +235,30 @@ function fillRows(
       if (drawn !== null) drawn[o >> 2] = 1;
     }
   }
+}
+
+/**
+ * The first step k ≥ 0 at which the edge function r + step·k is ≥ 0 (a large number when it never is).
+ * All values are exact integers below 2⁵³; the float quotient is only a guess, corrected by exact tests.
+ */
+function runStart(r: number, step: number): number {
+  if (r >= 0) return 0;
+  if (step <= 0) return 1 << 30;
+  let k = Math.ceil(-r / step);
+  while (r + step * k < 0) k++;
+  while (k > 0 && r + step * (k - 1) >= 0) k--;
+  return k;
+}
+
+/** The last step k ≤ `limit` at which r + step·k is still ≥ 0 (−1 when none, from k = 0 on). */
+function runEnd(r: number, step: number, limit: number): number {
+  if (step >= 0) return r >= 0 || step > 0 ? limit : -1;
+  if (r < 0) return -1;
+  let k = Math.floor(r / -step);
+  if (k >= limit) return limit;
+  while (r + step * k < 0) k--;
+  while (k < limit && r + step * (k + 1) >= 0) k++;
+  return k;
 }
 
 /** The texture as one little-endian RGBA word per pixel (R in the low byte), viewed in place when aligned. */

@@ -61,24 +61,48 @@ export function skirtMesh(rest: Float64Array, deformed: Float64Array, triangles:
   return { rest: outRest, deformed: outDeformed, triangles: outTriangles, owners };
 }
 
-/** Boundary edges `[a, b, c, t, ...]`: edge a→b used by triangle t only, c its third vertex. */
+/** Boundary edges `[a, b, c, t, ...]`: edge a→b used by triangle t only, c its third vertex; in triangle order. */
 function boundaryEdges(triangles: Uint32Array): Uint32Array {
-  const count = new Map<number, number>();
-  const key = (a: number, b: number) => (a < b ? a * 0x100000000 + b : b * 0x100000000 + a);
-  for (let i = 0; i < triangles.length; i += 3) {
-    for (let k = 0; k < 3; k++) {
-      const id = key(triangles[i + k], triangles[i + ((k + 1) % 3)]);
-      count.set(id, (count.get(id) ?? 0) + 1);
+  // Typed buckets instead of a Map (this runs once per rendered frame): the half-edges grouped by their lower
+  // vertex (a counting sort), then each group scanned for the same upper vertex. Groups are a vertex's degree.
+  const m = triangles.length;
+  let n = 0;
+  for (let i = 0; i < m; i++) if (triangles[i] >= n) n = triangles[i] + 1;
+  const start = new Int32Array(n + 1);
+  const next = (i: number) => (i % 3 === 2 ? i - 2 : i + 1);
+  for (let i = 0; i < m; i++) start[Math.min(triangles[i], triangles[next(i)]) + 1]++;
+  for (let v = 0; v < n; v++) start[v + 1] += start[v];
+  const fill = start.slice(0, n);
+  const upper = new Int32Array(m);
+  const half = new Int32Array(m);
+  for (let i = 0; i < m; i++) {
+    const a = triangles[i], b = triangles[next(i)];
+    const p = fill[a < b ? a : b]++;
+    upper[p] = a < b ? b : a;
+    half[p] = i;
+  }
+  const single = new Uint8Array(m);
+  let count = 0;
+  for (let v = 0; v < n; v++) {
+    for (let p = start[v]; p < start[v + 1]; p++) {
+      let uses = 0;
+      for (let q = start[v]; q < start[v + 1]; q++) if (upper[q] === upper[p]) uses++;
+      if (uses === 1) {
+        single[half[p]] = 1;
+        count++;
+      }
     }
   }
-  const out: number[] = [];
-  for (let i = 0; i < triangles.length; i += 3) {
-    for (let k = 0; k < 3; k++) {
-      const a = triangles[i + k], b = triangles[i + ((k + 1) % 3)];
-      if (count.get(key(a, b)) === 1) out.push(a, b, triangles[i + ((k + 2) % 3)], i / 3);
-    }
+  const out = new Uint32Array(4 * count);
+  for (let i = 0, o = 0; i < m; i++) {
+    if (!single[i]) continue;
+    const t = (i / 3) | 0;
+    out[o++] = triangles[i];
+    out[o++] = triangles[next(i)];
+    out[o++] = triangles[3 * t + ((i - 3 * t + 2) % 3)];
+    out[o++] = t;
   }
-  return Uint32Array.from(out);
+  return out;
 }
 
 /** Writes the offset position of every boundary vertex's skirt vertex into `out` (after `vertexCount` vertices). */

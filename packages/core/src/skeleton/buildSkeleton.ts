@@ -1,4 +1,4 @@
-import type { ChordalAxis, ClassifiedMesh, Skeleton } from '../types.ts';
+import type { ChordalAxis, ClassifiedMesh, Skeleton, TriMesh } from '../types.ts';
 import { JointKind } from '../types.ts';
 import { HoneError } from '../errors.ts';
 import { traceBranches, type Branch } from './traceBranches.ts';
@@ -6,6 +6,7 @@ import { pruneBranches, type PruneMesh } from './pruneBranches.ts';
 import { dualSubtreeAreas } from './dualSubtreeAreas.ts';
 import { findLimbTip, type FloodScratch, type LimbTip } from './findLimbTip.ts';
 import { findBends, type BendSettings } from './findBends.ts';
+import { findLimbRoot } from './findLimbRoot.ts';
 import { blobSkeleton } from './blobSkeleton.ts';
 import { placeEndJoint } from './placeEndJoint.ts';
 import { placeBranchJoint } from './placeBranchJoint.ts';
@@ -32,7 +33,12 @@ export interface SkeletonOptions {
    * the axis end, where Teddy's absorption happened to stop) it does not depend on how the outline is sampled.
    */
   readonly extendEnds?: boolean;
-  /** Add bend joints (kind `bend`) where a bone's axis bends strongly: elbows and knees become posable. Default true. */
+  /**
+   * Add bend joints (kind `bend`) where a bone's axis bends strongly (elbows and knees become posable), and a
+   * limb-root joint (kind `bend`) where each limb leaves the body (`findLimbRoot`: a shoulder, a hip, a neck),
+   * so that a limb turns there rather than about its branch point deep in the chest. Default true; false gives
+   * the paper's bones between ends and branch points only.
+   */
   readonly bendJoints?: boolean;
   /** Smallest turn of the smoothed axis, in degrees, for a bend joint. Default 40. */
   readonly bendAngle?: number;
@@ -62,7 +68,10 @@ export const defaultSkeletonOptions: Required<SkeletonOptions> = {
  *
  * Beyond the paper: terminal branches that are not significant are pruned first, iteratively from the leaves
  * (`pruneBranches`: the reach and area tests of `SkeletonOptions`), a branch point left with two branches then
- * joins them into one; bones whose axis bends strongly are split by bend joints (`bendJoints`, `findBends`).
+ * joins them into one; bones whose axis bends strongly are split by bend joints (`bendJoints`, `findBends`), and
+ * a limb (a branch from a branch point to an end) whose branch point lies deep in the body gets a limb-root joint
+ * (kind bend) where it leaves the branch point's disc (`findLimbRoot`), so that the paper's pick on the limb turns
+ * it there: its pivot is the farther end of the limb's bone, now the root, not the branch point in the chest.
  * The result is connected, and acyclic when the axis is (a polygon without holes). With holes the axis has a
  * cycle round each hole and so has the skeleton (a loop of bones; `pickPart` cuts it where it is thinnest): an
  * axis ring with nothing attached gets bend joints to break it into three bones, and two branches joining the
@@ -75,7 +84,7 @@ export const defaultSkeletonOptions: Required<SkeletonOptions> = {
  * when outside (`placeBranchJoint`: a point of the medial axis, where the centroid would follow whichever contour
  * vertex closes the triangle); an end joint at the centre of its limb's end cap (`placeEndJoint`: the largest disc
  * at the limb's far end; a disc head's centre, a hand's centre), or on the limb's tip with `extendEnds`; a bend
- * joint on its axis vertex. Where the triangulation splits one branch point of the medial axis in two (four
+ * joint (elbow or limb root) on its axis vertex. Where the triangulation splits one branch point of the medial axis in two (four
  * nearly cocircular outline points: two arms leaving a torso at the same height), the two circumcentres nearly
  * coincide and the bone between them is very short; it is kept, so that each limb still has its own junction
  * triangle, the hinge the paper's pick region needs.
@@ -156,6 +165,7 @@ function assemble(
   for (const branch of branches) {
     const { path } = branch;
     const splits = splitsOf(axis, path, bendSettings, (pairs.get(pairOf(path)) ?? 0) > 1);
+    if (settings.bendJoints && meshInfo) addLimbRoot(axis, meshInfo.mesh, path, degree, splits, settings.bendSeparation);
     let from = nodeJointOf(draft, axis, path, 0, degree, settings, meshInfo);
     let previous = 0;
     for (const split of [...splits, path.length - 1]) {
@@ -192,6 +202,22 @@ function splitsOf(axis: ChordalAxis, path: readonly number[], settings: BendSett
   if (!loop || splits.length >= 2) return splits;
   const last = path.length - 1;
   return [Math.max(1, Math.round(last / 3)), Math.min(last - 1, Math.max(2, Math.round((2 * last) / 3)))];
+}
+
+/**
+ * Adds the limb-root split (`findLimbRoot`) to `splits` (ascending indices into `path`) when the branch is a limb:
+ * one node a branch point, the other an end.
+ */
+function addLimbRoot(axis: ChordalAxis, mesh: TriMesh, path: readonly number[], degree: Int32Array, splits: number[], separation: number): void {
+  const last = path.length - 1;
+  const fromStart = degree[path[0]] >= 3 && degree[path[last]] === 1;
+  if (!fromStart && !(degree[path[last]] >= 3 && degree[path[0]] === 1)) return;
+  const limb = fromStart ? path : path.slice().reverse();
+  const next = fromStart ? (splits.length > 0 ? splits[0] : last) : splits.length > 0 ? last - splits[splits.length - 1] : last;
+  const root = findLimbRoot(axis, mesh, limb, next, separation);
+  if (root < 0) return;
+  if (fromStart) splits.unshift(root);
+  else splits.push(last - root);
 }
 
 /** The joint of the node at `path[index]` (created on first use), placed as `buildSkeleton` says. */

@@ -1,4 +1,5 @@
 import type { TriMesh } from '../types.ts';
+import { circumcircle } from './circumcircle.ts';
 
 /**
  * Where a branch joint goes in its junction triangle: the triangle's circumcentre, moved to the nearest point of
@@ -19,20 +20,15 @@ import type { TriMesh } from '../types.ts';
  */
 export function placeBranchJoint(mesh: TriMesh, t: number): [number, number] {
   const { vertices: v, triangles } = mesh;
-  const ax = v[2 * triangles[3 * t]];
-  const ay = v[2 * triangles[3 * t] + 1];
-  const bx = v[2 * triangles[3 * t + 1]] - ax;
-  const by = v[2 * triangles[3 * t + 1] + 1] - ay;
-  const cx = v[2 * triangles[3 * t + 2]] - ax;
-  const cy = v[2 * triangles[3 * t + 2] + 1] - ay;
-  const d = 2 * (bx * cy - by * cx);
-  if (d === 0) return [ax + (bx + cx) / 3, ay + (by + cy) / 3];
-  const b2 = bx * bx + by * by;
-  const c2 = cx * cx + cy * cy;
-  const ux = (cy * b2 - by * c2) / d;
-  const uy = (bx * c2 - cx * b2) / d;
+  const [a, b, c] = [triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]];
+  const [ax, ay] = [v[2 * a], v[2 * a + 1]];
+  const [bx, by, cx, cy] = [v[2 * b] - ax, v[2 * b + 1] - ay, v[2 * c] - ax, v[2 * c + 1] - ay];
+  const circle = circumcircle(mesh, t);
+  if (!circle) return [ax + (bx + cx) / 3, ay + (by + cy) / 3];
+  // The nearest-point search works relative to corner a; a centre inside is returned as the circle has it.
+  const [ux, uy] = [circle.x - ax, circle.y - ay];
   const [px, py] = nearestInTriangle(ux, uy, bx, by, cx, cy);
-  return [ax + px, ay + py];
+  return px === ux && py === uy ? [circle.x, circle.y] : [ax + px, ay + py];
 }
 
 /** The point of triangle (0, 0), (bx, by), (cx, cy) nearest (x, y): (x, y) itself when inside. */

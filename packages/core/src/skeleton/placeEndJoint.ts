@@ -17,6 +17,14 @@ const refineSteps = 3;
  * to end on its rim (it moves with a turn or a rescale of the picture), the branch point's junction is stable.
  */
 const maxDepth = 0.5;
+/**
+ * How far back from the axis end, in local widths, the limb's end (its cap region and its direction) reaches. A
+ * round cap is about as long as it is wide and Teddy's axis may end anywhere on its rim (a spur into a corner of a
+ * head): one width back the region can hold only the part of the cap near that spur, and whether it also holds the
+ * cap's centre then changes with the sampling of the outline (a turn or a rescale of the picture); two widths
+ * take in the whole cap whatever the spur.
+ */
+const capLength = 2;
 
 /** Where an end joint goes: image pixels and a triangle of the mesh holding it. */
 export interface EndJoint {
@@ -135,7 +143,7 @@ interface Best {
 }
 
 /**
- * The limb's direction at its end: from the path point one local width back to the end, the width being the
+ * The limb's direction at its end: from the path point `capLength` local widths back to the end, the width being the
  * largest met on the way back (the end's own chord can be a narrow twig in a round cap, e.g. a spur to a disc
  * head's rim, whose direction says nothing); the tip's direction when the path gives none. `back` is the index
  * of that path point.
@@ -146,7 +154,7 @@ function capDirection(axis: ChordalAxis, path: readonly number[], tip: LimbTip):
   let reach = axis.vertexWidths[end];
   let arc = 0;
   let i = path.length - 1;
-  while (i > 0 && arc < reach) {
+  while (i > 0 && arc < capLength * reach) {
     arc += Math.hypot(p[2 * path[i]] - p[2 * path[i - 1]], p[2 * path[i] + 1] - p[2 * path[i - 1] + 1]);
     i--;
     reach = Math.max(reach, axis.vertexWidths[path[i]]);

@@ -5,11 +5,11 @@ import type { SkinWeights } from './computeSkinWeights.ts';
 /**
  * Skinning: each vertex moved by the blend of its bones' transforms, by angle when the weights carry pivots.
  *
- * - `weights.pivots` present (`computeSkinWeights`): slots are a chain (base, then child bones), slot i's
- *   share s_i = Σ_{j ≥ i} w_j, and p ↦ T_base ∘ R(c_1, s_1 Δ_1) ∘ R(c_2, s_2 Δ_2) … (p), where c_i is slot
- *   i's rest pivot and Δ_i = angle(T_i) − angle(T_{i−1}) wrapped to (−π, π] (so a bone turned by more than
- *   half a turn relative to its parent blends the short way). Each vertex moves rigidly: nothing shrinks.
- *   A vertex with w_0 = 1 (most of them) costs one affine map.
+ * - `weights.pivots` present (`computeSkinWeights`): slots are a chain (base, then child bones, unused slots
+ *   holding the root's id), slot i's share s_i = Σ_{j ≥ i} w_j, and p ↦ T_base ∘ R(c_1, s_1 Δ_1) ∘
+ *   R(c_2, s_2 Δ_2) … (p), where c_i is slot i's rest pivot and Δ_i = angle(T_i) − angle(T_{i−1}) wrapped to
+ *   (−π, π] (so a bone turned by more than half a turn relative to its parent blends the short way). Each
+ *   vertex moves rigidly: nothing shrinks. A vertex with one slot (most of them) costs one affine map.
  * - Otherwise, linear blend skinning: the 6 transform numbers are blended first (Σ wᵢ·Tᵢ) and applied once.
  * Allocates only a per-transform scratch of angles (angle mode) when `out` is given.
  * @param rest Rest positions `[x0, y0, ...]`, image pixels (origin top-left, y down).
@@ -53,20 +53,22 @@ export function skinVertices(rest: Float64Array, weights: SkinWeights, transform
   return result;
 }
 
-/** The angle-blend mode of {@link skinVertices}. */
+/**
+ * The angle-blend mode of {@link skinVertices}: p ↦ T_base ∘ R(c_1, s_1 Δ_1) ∘ R(c_2, s_2 Δ_2) … (p), the
+ * innermost level first, every share and pivot at rest (see `computeSkinWeights` for why this folds nothing).
+ */
 function skinByAngle(rest: Float64Array, weights: SkinWeights, pivots: Float64Array, t: BoneTransforms, result: Float64Array): Float64Array {
   const { bones, weights: w } = weights;
   const transformCount = t.length / 6;
   if (pivots.length !== 2 * transformCount) throw new HoneError('BAD_ARGUMENT', `skin weights have ${pivots.length / 2} pivots for ${transformCount} transforms`);
+  const root = transformCount - 1;
   const angle = new Float64Array(transformCount);
   for (let k = 0; k < transformCount; k++) angle[k] = Math.atan2(t[6 * k + 1], t[6 * k]);
   const vertexCount = rest.length >> 1;
   for (let v = 0, s = 0; v < vertexCount; v++, s += 4) {
     let x = rest[2 * v];
     let y = rest[2 * v + 1];
-    const w0 = w[s];
-    if (w0 !== 1) {
-      // Innermost level first: turn about each level's pivot by its share of its turn.
+    if (bones[s + 1] !== root) {
       let share = 0;
       for (let i = 3; i >= 1; i--) {
         share += w[s + i];
@@ -75,8 +77,14 @@ function skinByAngle(rest: Float64Array, weights: SkinWeights, pivots: Float64Ar
         let delta = angle[k] - angle[bones[s + i - 1]];
         if (delta > Math.PI) delta -= 2 * Math.PI;
         else if (delta <= -Math.PI) delta += 2 * Math.PI;
-        const cos = Math.cos(share * delta);
-        const sin = Math.sin(share * delta);
+        const a = share * delta;
+        // Fold the angle into [−π/2, π/2] (the cosine flips sign), then Taylor to a¹¹ and a¹²: errors below
+        // 6e-8 there, and about three times cheaper than Math.sin with Math.cos.
+        const h = a > HALF_PI ? Math.PI - a : a < -HALF_PI ? -Math.PI - a : a;
+        const h2 = h * h;
+        const sin = h * (1 + h2 * (S3 + h2 * (S5 + h2 * (S7 + h2 * (S9 + h2 * S11)))));
+        const c = 1 + h2 * (C2 + h2 * (C4 + h2 * (C6 + h2 * (C8 + h2 * (C10 + h2 * C12)))));
+        const cos = h === a ? c : -c;
         const dx = x - pivots[2 * k];
         const dy = y - pivots[2 * k + 1];
         x = pivots[2 * k] + cos * dx - sin * dy;
@@ -89,3 +97,16 @@ function skinByAngle(rest: Float64Array, weights: SkinWeights, pivots: Float64Ar
   }
   return result;
 }
+
+const HALF_PI = Math.PI / 2;
+const S3 = -1 / 6;
+const S5 = 1 / 120;
+const S7 = -1 / 5040;
+const S9 = 1 / 362880;
+const S11 = -1 / 39916800;
+const C2 = -1 / 2;
+const C4 = 1 / 24;
+const C6 = -1 / 720;
+const C8 = 1 / 40320;
+const C10 = -1 / 3628800;
+const C12 = 1 / 479001600;

@@ -106,7 +106,7 @@ describe('createMotion', () => {
     const a = posePuppet(puppet, sampleAnimation(motion.animation, 0)).joints;
     const b = posePuppet(puppet, sampleAnimation(motion.animation, 0.125)).joints;
     const moved = (j: number) => Math.hypot(a[2 * j] - b[2 * j], a[2 * j + 1] - b[2 * j + 1]);
-    expect(moved(arm.end)).toBeGreaterThan(20);
+    expect(moved(arm.end)).toBeGreaterThan(12); // 17 px with the pruned skeleton (the arm's bones are shorter than before)
     for (const leg of motion.roles.legs) expect(moved(leg.end)).toBeLessThan(1e-9);
     // The hand is raised above the shoulder.
     expect(a[2 * arm.end + 1]).toBeLessThan(rig.skeleton.joints[2 * arm.base + 1]);

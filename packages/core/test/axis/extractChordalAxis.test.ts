@@ -225,28 +225,4 @@ describe('checkAxis finds broken axes', () => {
   });
 });
 
-describe('speed', () => {
-  test('an 800-point polygon: triangulate + classify and axis medians (logged; loose bound for a shared machine)', () => {
-    const points: [number, number][] = [];
-    for (let i = 0; i < 800; i++) {
-      const a = (2 * Math.PI * i) / 800;
-      const r = 300 + 120 * Math.sin(5 * a) + 3 * Math.sin(97 * a);
-      points.push([512 + r * Math.cos(a), 512 + r * Math.sin(a)]);
-    }
-    const polygon = S.polygonOf(points);
-    const tri: number[] = [];
-    const ax: number[] = [];
-    for (let i = 0; i < 200; i++) {
-      const t0 = performance.now();
-      const mesh = meshOf(polygon);
-      const t1 = performance.now();
-      extractChordalAxis(mesh);
-      ax.push(performance.now() - t1);
-      tri.push(t1 - t0);
-    }
-    const median = (v: number[]) => v.sort((a, b) => a - b)[v.length >> 1];
-    console.log(`800 points: triangulate+classify ${median(tri).toFixed(3)} ms, axis ${median(ax).toFixed(3)} ms (medians of 200)`);
-    expect(median(tri)).toBeLessThan(6);
-    expect(median(ax)).toBeLessThan(2);
-  });
-});
+// Speed is measured by `npm run bench` (scripts/bench.ts), not by a timed test.

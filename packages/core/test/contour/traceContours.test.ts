@@ -267,19 +267,10 @@ function isCyclicShift(a: number[], b: number[]): boolean {
   return false;
 }
 
-describe('traceContours: speed', () => {
-  it('traces a 1024×1024 silhouette in about a millisecond', () => {
+// Speed is measured by `npm run bench` (scripts/bench.ts), not by a timed test.
+describe('traceContours: a 1024×1024 silhouette', () => {
+  it('passes the brute-force boundary check', () => {
     const m = bigSilhouette();
-    const times: number[] = [];
-    for (let k = 0; k < 30; k++) {
-      const t = performance.now();
-      traceContours(m);
-      times.push(performance.now() - t);
-    }
-    times.sort((a, b) => a - b);
-    const median = times[15];
-    console.log(`traceContours 1024×1024 median ${median.toFixed(3)} ms`);
-    expect(median).toBeLessThan(3);
     expect(checkContour(m, traceContours(m).outer)).toEqual([]);
   });
 });

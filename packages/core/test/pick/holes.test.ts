@@ -69,7 +69,7 @@ describe('an arm on the hip (one hole)', () => {
   }
 
   it('with holes off the hole is triangulated over: the CDT is the outer polygon only', () => {
-    const filled = buildRig(picture);
+    const filled = buildRig(picture, { holes: false });
     expect(filled.holes).toEqual([]);
     expect(filled.mesh.triangles.length / 3).toBe(filled.polygon.points.length / 2 - 2);
     expect(cycles(filled.skeleton)).toBe(0);

@@ -3,31 +3,45 @@
 // and every joint of one skeleton, mapped, within a tolerance of a joint of the same kind in the other (both ways).
 //
 // Tolerances, in pixels of the original picture (scale ×2 is measured in the scaled frame and halved):
-// - translate: the same pixels, every coordinate shifted by whole pixels; exact up to floating-point ties: 0.1 px.
-// - generated stick figures (painted capsules) and six kenney sprites: 2 px under rotate and scale.
-// - the other six sprites and the four drawings: what they meet today, measured and written down per case below;
-//   `null` marks a known change in the count of joints (a twig kept on one side of a pruning threshold and not on
-//   the other). These are the open cases of the metamorphic requirement, logged on every run.
-// - drawings under translate: the mask must use the ink method on both sides (`mask.method: 'ink'`): the translate
-//   helper pads with the top-left pixel's colour, a plain border, which makes 'auto' pick the background method for
-//   char1, char3 and char4 (a mask matter, not the skeleton's). char1's ink mask touches the picture's border, so
-//   padding changes its mask itself (by tens of thousands of pixels): no translate case for it.
+// - translate and rotate: the traced outline is the same point sequence moved, and simplifyContour starts it at a
+//   point chosen from the shape (canonicalStart), so the polygon is exactly the moved one and so are the CDT, the
+//   axis and the skeleton: 0.1 px for translate, 0.5 px for rotate (the CDT of four cocircular points, and the end
+//   joints' candidate order, may differ with the turned triangle order; 0.2 px is the largest seen).
+// - scale ×2: a new outline (2-pixel staircase, 0.25 px fatter), sampled as the original's scaled: simplifyContour's
+//   edge length and, past a sprite's size, its Douglas–Peucker tolerance follow the shape's size, with no cap in
+//   pixels, so the ×2 polygon has about as many points as the ×1 one. What each case meets is measured and written
+//   down below (2 px where nothing is said), `null` marking a known change in the count of joints (a twig on either
+//   side of a pruning threshold). Most of what is left is the skeleton's sensitivity to where the samples fall:
+//   resampling the ×1 outline itself with its samples shifted by a quarter or half an edge moves end joints as much
+//   (bunny1_stand 60 px, spikeMan_walk1 15 px, ladyBug_walk loses its antenna).
+// - drawings (photos on paper, ink masks): translate pads by mirroring the paper (`translate(…, 'mirror')`), but
+//   their ink touches the picture's border, and what lies beyond it is unknown: the padded mask differs near those
+//   contacts (char2's head on the top edge grows a bump: `null`). So each drawing is also run as its own silhouette
+//   (the ink mask as an alpha picture), where translate and rotate are exact like the sprites'.
 import { describe, expect, it } from 'vitest';
 import { buildRig, type Rig, type RigOptions } from '../../src/pipeline/buildRig.ts';
 import { checkSkeleton } from '../../src/check/checkSkeleton.ts';
 import { JointKind, type Picture } from '../../src/types.ts';
+import { computeMask } from '../../src/mask/computeMask.ts';
 import { drawingPath, kenneyNames, kenneyPath, loadPicture } from '../helpers/loadPicture.ts';
 import { paintShapes, paintStickFigure } from '../helpers/paintShapes.ts';
 import { rotate90, scale2, translate, type PictureTransform } from './transformPicture.ts';
 
 const shift = translate(13, 7);
+const shiftOnPaper = translate(13, 7, 'mirror');
 const transforms: readonly PictureTransform[] = [shift, rotate90, scale2];
 const exact = 0.1;
+const turned = 0.5;
 const tight = 2;
 
 /** Per transform name: the tolerance for end and branch joints, or null for a known change of count. */
 type Bounds = Readonly<Record<string, readonly [number | null, number | null] | undefined>>;
-const tightEverywhere: Bounds = { [shift.name]: [exact, exact], [rotate90.name]: [tight, tight], [scale2.name]: [tight, tight] };
+/** Translate and rotate exact, scale ×2 within `scaled` (ends, branches). */
+const moved = (scaled: readonly [number | null, number | null] = [tight, tight]): Bounds => ({
+  [shift.name]: [exact, exact],
+  [rotate90.name]: [turned, turned],
+  [scale2.name]: scaled,
+});
 
 /** A figure with a bent arm raised, the other hanging, legs apart: no symmetry to lean on. */
 const bentFigure = () =>
@@ -36,24 +50,49 @@ const bentFigure = () =>
     height: 300,
     capsules: [[130, 50, 130, 50, 26], [130, 80, 130, 190, 24], [130, 100, 200, 120, 10], [200, 120, 215, 50, 9], [130, 105, 60, 150, 11], [120, 180, 90, 280, 13], [140, 180, 175, 275, 13]],
   });
-
-const tightSprites = ['adventurer_cheer1', 'flyMan_stand', 'player_stand', 'player_walk1', 'soldier_walk1', 'spikeMan_walk1'];
-/** What the other sprites meet (measured): [end, branch] per transform. */
-const looseSprites: Record<string, Bounds> = {
-  adventurer_jump: { [shift.name]: [exact, exact], [rotate90.name]: [tight, tight], [scale2.name]: [22, tight] },
-  bunny1_jump: { [shift.name]: [exact, exact], [rotate90.name]: [null, null], [scale2.name]: [null, null] },
-  bunny1_stand: { [shift.name]: [exact, exact], [rotate90.name]: [tight, tight], [scale2.name]: [tight, 5] },
-  ladyBug_walk: { [shift.name]: [exact, exact], [rotate90.name]: [null, null], [scale2.name]: [3, tight] },
-  mouse_walk: { [shift.name]: [exact, exact], [rotate90.name]: [tight, tight], [scale2.name]: [7, tight] },
-  zombie_stand: { [shift.name]: [exact, exact], [rotate90.name]: [tight, tight], [scale2.name]: [null, null] },
+/** What the generated figures meet under scale ×2 (measured): [end, branch]. */
+const generatedScaled: Record<string, readonly [number, number]> = {
+  // A hand's end joint: a round cap of radius 14 under a Douglas–Peucker tolerance of 1.4 px at ×1 (2.9 at ×2) is a
+  // few chords, and its centre moves with them (0.71 px with the pixel tolerance alone).
+  'stick figure 300 px': [4, 1.5], // 3.72, 1.22
+  'stick figure 256 px': [1.5, 1], // 1.32, 0.67
+  'bent figure': [3, 1], // 2.56, 0.82
 };
-/** What the drawings meet (measured), ink masks on both sides. */
+const tightSprites = ['adventurer_jump', 'mouse_walk', 'player_stand', 'player_walk1', 'soldier_walk1', 'spikeMan_walk1', 'zombie_stand'];
+/** What the other sprites meet under scale ×2 (measured): [end, branch]. */
+const looseSprites: Record<string, readonly [number | null, number | null]> = {
+  adventurer_cheer1: [2.5, tight], // 2.18
+  bunny1_jump: [3, tight], // 2.56
+  // The body's end joint: the cap score (reach + 1.5 × radius) of the foot and of the body's centre nearly tie,
+  // and the ×2 outline tips it from the foot to the centre: 62.0 (skeleton/placeEndJoint.ts; 81.7 before).
+  bunny1_stand: [65, tight],
+  flyMan_stand: [2.5, tight], // 2.04
+  ladyBug_walk: [null, null], // an antenna's reach score 1.03 at ×1, 0.98 at ×2: pruned at ×2
+};
+/** What the drawings meet (measured), ink masks, translate on mirrored paper. */
 const drawings: Record<string, Bounds> = {
-  char1: { [rotate90.name]: [18, 4], [scale2.name]: [5, 3] },
-  char2: { [shift.name]: [4, 3], [rotate90.name]: [tight, tight], [scale2.name]: [5, tight] },
-  char3: { [shift.name]: [20, 8], [rotate90.name]: [null, null], [scale2.name]: [25, tight] },
-  char4: { [shift.name]: [5, 5], [rotate90.name]: [3, 4], [scale2.name]: [15, 4] },
+  // char1's right hand touches the right border: on mirrored paper 6 of its pixels in column 507 differ, and the
+  // hand then parts into two fingers (6 ends, 4 branch points; 5 ends within 10.1 px while edges were capped at 8 px).
+  char1: { [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [4, 5.5] }, // ×2: 3.48, 4.88
+  char2: { [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [6, 3] }, // 5.71, 2.55
+  char3: { [shiftOnPaper.name]: [6.5, 2.5], [rotate90.name]: [turned, turned], [scale2.name]: [4, 3.5] }, // 5.93, 1.96; 3.33, 2.91
+  char4: { [shiftOnPaper.name]: [9, 1.5], [rotate90.name]: [turned, turned], [scale2.name]: [3.5, 1] }, // 8.70, 1.28; 3.15, 0.72
 };
+/** What the drawings' silhouettes (their ink masks as alpha pictures) meet under scale ×2 (measured). */
+const silhouettesScaled: Record<string, readonly [number, number]> = {
+  char1: [0.5, 0.5], // 0.34, 0.18 (was 8.21, 2.27)
+  char2: [6, 2.5], // 5.47, 2.22 (was 7.54, 1.80)
+  char3: [0.5, 0.5], // 0.34, 0.36 (was 6.70, 0.83)
+  char4: [3.5, 2.5], // 3.22, 2.24 (was 5.64, 1.10)
+};
+
+/** The picture's ink mask as a picture: opaque black on transparent. */
+function silhouette(picture: Picture): Picture {
+  const { mask } = computeMask(picture, { method: 'ink' });
+  const data = new Uint8Array(4 * mask.width * mask.height);
+  for (let i = 0; i < mask.data.length; i++) if (mask.data[i]) data[4 * i + 3] = 255;
+  return { width: mask.width, height: mask.height, data };
+}
 
 /** Joint positions of one kind. */
 function jointsOf(rig: Rig, kind: JointKind): [number, number][] {
@@ -74,8 +113,9 @@ function hausdorff(a: readonly [number, number][], b: readonly [number, number][
 function expectMoves(name: string, picture: Picture, transform: PictureTransform, bounds: readonly [number | null, number | null], options: RigOptions = {}): void {
   const before = buildRig(picture, options);
   const after = buildRig(transform.apply(picture), options);
-  expect(checkSkeleton(after.skeleton, { axis: after.axis, mesh: after.mesh })).toEqual([]);
-  const unit = transform === scale2 ? 2 : 1;
+  expect(checkSkeleton(after.skeleton, { axis: after.axis, mesh: after.mesh, allowCycles: after.holes.length > 0 })).toEqual([]);
+  expect(after.holes.length, `${name} ${transform.name}: holes honoured`).toBe(before.holes.length);
+  const unit = transform.name === scale2.name ? 2 : 1;
   const figures: string[] = [];
   [JointKind.end, JointKind.branch].forEach((kind, i) => {
     const mapped = jointsOf(before, kind).map(([x, y]) => transform.mapPoint(x, y, picture));
@@ -97,18 +137,20 @@ describe('the skeleton moves with the picture', () => {
     ['bent figure', bentFigure],
   ];
   for (const [name, paint] of generated) {
+    const bounds = moved(generatedScaled[name]);
     for (const transform of transforms) {
-      it(`${name}, ${transform.name}: same ends and branch points, within ${tightEverywhere[transform.name]![0]} px`, () => {
-        expectMoves(name, paint(), transform, tightEverywhere[transform.name]!);
+      it(`${name}, ${transform.name}: same ends and branch points, within ${bounds[transform.name]!.join(' / ')} px`, () => {
+        expectMoves(name, paint(), transform, bounds[transform.name]!);
       });
     }
   }
 
   for (const name of kenneyNames) {
-    const bounds = looseSprites[name] ?? (tightSprites.includes(name) ? tightEverywhere : undefined);
-    if (!bounds) throw new Error(`no bounds for sprite ${name}`);
-    it(`kenney ${name}: translate, rotate, scale (${tightSprites.includes(name) ? 'within 2 px' : 'measured bounds'})`, async () => {
+    const scaled = looseSprites[name] ?? (tightSprites.includes(name) ? ([tight, tight] as const) : undefined);
+    if (!scaled) throw new Error(`no bounds for sprite ${name}`);
+    it(`kenney ${name}: translate and rotate exact, scale within ${scaled.join(' / ')} px`, async () => {
       const picture = await loadPicture(kenneyPath(name));
+      const bounds = moved(scaled);
       for (const transform of transforms) expectMoves(name, picture, transform, bounds[transform.name]!);
     });
   }
@@ -116,10 +158,17 @@ describe('the skeleton moves with the picture', () => {
   for (const [name, bounds] of Object.entries(drawings)) {
     it(`drawing ${name}: measured bounds, ink masks`, async () => {
       const picture = await loadPicture(drawingPath(name, 'texture.png'));
-      for (const transform of transforms) {
-        const caseBounds = bounds[transform.name];
-        if (caseBounds) expectMoves(name, picture, transform, caseBounds, { mask: { method: 'ink' } });
+      for (const transform of [shiftOnPaper, rotate90, scale2]) {
+        expectMoves(name, picture, transform, bounds[transform.name]!, { mask: { method: 'ink' } });
       }
+    });
+  }
+
+  for (const [name, scaled] of Object.entries(silhouettesScaled)) {
+    it(`drawing ${name} as a silhouette: translate and rotate exact, scale within ${scaled.join(' / ')} px`, async () => {
+      const picture = silhouette(await loadPicture(drawingPath(name, 'texture.png')));
+      const bounds = moved(scaled);
+      for (const transform of transforms) expectMoves(`${name} silhouette`, picture, transform, bounds[transform.name]!);
     });
   }
 });

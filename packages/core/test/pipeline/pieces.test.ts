@@ -7,8 +7,8 @@ import { rigFromJson } from '../../src/io/rigFromJson.ts';
 import { pickPart } from '../../src/pick/pickPart.ts';
 import { checkTriMesh } from '../../src/check/checkTriMesh.ts';
 import { checkSkeleton } from '../../src/check/checkSkeleton.ts';
-import { isHoneError } from '../../src/errors.ts';
 import { paintShapes, type Capsule } from '../helpers/paintShapes.ts';
+import { codeOf } from '../helpers/codeOf.ts';
 
 // A body with two arms (the main piece), a detached sword (a second piece) and a speck of dust.
 const body: Capsule[] = [
@@ -19,15 +19,6 @@ const body: Capsule[] = [
 const sword: Capsule = [220, 60, 250, 190, 9];
 const speck: Capsule = [30, 260, 30, 260, 3];
 const picture = paintShapes({ width: 300, height: 300, capsules: [...body, sword, speck] });
-
-function codeOf(run: () => unknown): string {
-  try {
-    run();
-  } catch (error) {
-    return isHoneError(error) ? error.code : 'other';
-  }
-  return '';
-}
 
 describe('buildRig with pieces', () => {
   it('by default: the main piece only, as one entry of `pieces` holding the top-level fields', () => {

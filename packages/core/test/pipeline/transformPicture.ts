@@ -8,20 +8,47 @@ export interface PictureTransform {
   mapPoint(x: number, y: number, picture: Picture): [number, number];
 }
 
-/** Pads by (dx, dy) pixels of the border colour (the top-left pixel) on the left and top. */
-export function translate(dx: number, dy: number): PictureTransform {
+/**
+ * Moves the picture by (dx, dy) whole pixels on a sheet 20 × 12 pixels larger: the picture at (dx, dy), the margin
+ * filled by `fill`:
+ * - `'border'`: the top-left pixel's colour, a flat background (transparent for sprites, paper for generated pictures);
+ * - `'mirror'`: the picture mirrored across its edges, the paper of a photographed drawing continued with its grain
+ *   and lighting, so that the adaptive threshold sees the same paper (a flat margin reads as a new kind of border
+ *   and makes the mask method 'auto' take the border colour as background).
+ * A foreground that touches the picture's edge is continued too (mirrored) or cut (border): no fill can say what
+ * lies beyond the frame, so such a piece changes near the edge either way.
+ */
+export function translate(dx: number, dy: number, fill: 'border' | 'mirror' = 'border'): PictureTransform {
   return {
-    name: `translate(${dx}, ${dy})`,
+    name: `translate(${dx}, ${dy})${fill === 'mirror' ? ' mirrored' : ''}`,
     apply(p) {
       const width = p.width + dx + 7;
       const height = p.height + dy + 5;
       const data = new Uint8Array(width * height * 4);
-      for (let i = 0; i < width * height; i++) data.set(p.data.subarray(0, 4), 4 * i);
-      for (let y = 0; y < p.height; y++) data.set(p.data.subarray(4 * y * p.width, 4 * (y + 1) * p.width), 4 * ((y + dy) * width + dx));
+      for (let y = 0; y < height; y++) {
+        for (let x = 0; x < width; x++) {
+          const inside = x >= dx && y >= dy && x - dx < p.width && y - dy < p.height;
+          if (!inside && fill === 'border') {
+            data.set(p.data.subarray(0, 4), 4 * (y * width + x));
+            continue;
+          }
+          const i = 4 * (reflect(y - dy, p.height) * p.width + reflect(x - dx, p.width));
+          data.set(p.data.subarray(i, i + 4), 4 * (y * width + x));
+        }
+      }
       return { width, height, data };
     },
     mapPoint: (x, y) => [x + dx, y + dy],
   };
+}
+
+/** Index i reflected into [0, n) across the edges (… 1 0 | 0 1 … n−1 | n−1 n−2 …). */
+function reflect(i: number, n: number): number {
+  for (;;) {
+    if (i < 0) i = -i - 1;
+    else if (i >= n) i = 2 * n - i - 1;
+    else return i;
+  }
 }
 
 /** Turns the picture 90° clockwise on screen: pixel (x, y) goes to (H − 1 − y, x). */

@@ -185,23 +185,46 @@ describe('simplifyContour on real pictures', () => {
   it.each(drawingNames)('drawing %s', async (name) => {
     const mask: Mask = await loadMask(drawingPath(name, 'mask.png'));
     const out = expectGoodPolygon(traceContours(mask).outer);
-    expect(Math.max(...edgeLengths(out))).toBeLessThanOrEqual(8.5);
+    // No cap in pixels (it would break scale ×2): the edges follow the scheme's min(√A / 28, w / 3), w = 2A / P
+    // the mean width, here measured on the result (8.7–13.9 px on these drawings).
+    const lengths = edgeLengths(out);
+    const area = Math.abs(signedArea(out));
+    const perimeter = lengths.reduce((a, b) => a + b, 0);
+    const wanted = Math.min(Math.sqrt(area) / 28, (2 * area) / perimeter / 3);
+    expect(Math.max(...lengths)).toBeLessThanOrEqual(1.1 * wanted);
+    expect(perimeter / lengths.length).toBeGreaterThan(0.9 * wanted);
+  });
+
+  it.each(drawingNames)('drawing %s scaled ×2 gives the polygon of the same relative sampling', async (name) => {
+    const mask: Mask = await loadMask(drawingPath(name, 'mask.png'));
+    const one = simplifyContour(traceContours(mask).outer).points;
+    const two = simplifyContour(traceContours(scaleMask2(mask)).outer).points;
+    // As many points within 3 % (an 8 px cap on the edge length gave twice as many at ×2; Douglas–Peucker at the
+    // pixel tolerance alone, 6–8 % more). The area is four times, plus a band of 0.25 px (of the original) along the
+    // outline: the traced outline runs through the outer pixels' centres, half a pixel in, which is 0.25 px at ×2.
+    expect(Math.abs(two.length / one.length - 1)).toBeLessThan(0.03);
+    const area = signedArea(one);
+    const band = (0.25 * (perimeterOf(one) + perimeterOf(two) / 2)) / 2;
+    expect(Math.abs(signedArea(two) / 4 - area - band) / area).toBeLessThan(0.01); // 0.006 at most (char2)
   });
 });
 
-describe('simplifyContour: speed', () => {
-  it('simplifies a 1024×1024 silhouette’s contour in well under half a millisecond', () => {
+// Speed is measured by `npm run bench` (scripts/bench.ts), not by a timed test.
+describe('simplifyContour: a 1024×1024 silhouette', () => {
+  it('gives a simple polygon', () => {
     const { outer } = traceContours(bigSilhouette());
-    const times: number[] = [];
-    for (let k = 0; k < 40; k++) {
-      const t = performance.now();
-      simplifyContour(outer);
-      times.push(performance.now() - t);
-    }
-    times.sort((a, b) => a - b);
-    const out = simplifyContour(outer).points;
-    console.log(`simplifyContour: ${outer.points.length / 2} -> ${out.length / 2} points, median ${times[20].toFixed(3)} ms`);
-    expect(times[20]).toBeLessThan(1.5);
-    expect(checkSimplePolygon(out)).toEqual([]);
+    expect(checkSimplePolygon(simplifyContour(outer).points)).toEqual([]);
   });
 });
+
+function perimeterOf(points: Float64Array): number {
+  return edgeLengths(points).reduce((a, b) => a + b, 0);
+}
+
+/** The mask with every pixel made 2 × 2. */
+function scaleMask2(mask: Mask): Mask {
+  const width = 2 * mask.width;
+  const data = new Uint8Array(width * 2 * mask.height);
+  for (let y = 0; y < 2 * mask.height; y++) for (let x = 0; x < width; x++) data[y * width + x] = mask.data[(y >> 1) * mask.width + (x >> 1)];
+  return { width, height: 2 * mask.height, data };
+}

@@ -38,8 +38,9 @@ describe.each(inputs)('pick, rotate and draw on %s', (_, path) => {
       const deformed = rotatePart(mesh.vertices, mesh.triangles, part.triangles, px, py, Math.PI / 6);
       const out = posePicture(picture, mask, mesh.vertices, deformed, mesh.triangles);
       expect([out.width, out.height]).toEqual([width, height]);
-      // Far = more than 6 px (the skirt's miter reach and the cut-out's) outside the box, at rest and posed,
-      // of every triangle with a moved vertex (the region and the hinge triangles that stretch).
+      // Far = more than 8 px outside the box, at rest and posed, of every triangle with a moved vertex (the
+      // region and the hinge triangles that stretch): the skirt's miter reach (2 × 2 px), the simplified
+      // polygon's distance to the traced boundary (up to ~2 px at a corner) and the bilinear footprint (1 px).
       let [x0, y0, x1, y1] = [Infinity, Infinity, -Infinity, -Infinity];
       const isMoved = (v: number) => deformed[2 * v] !== mesh.vertices[2 * v] || deformed[2 * v + 1] !== mesh.vertices[2 * v + 1];
       for (let t = 0; t < mesh.triangles.length / 3; t++) {
@@ -52,7 +53,7 @@ describe.each(inputs)('pick, rotate and draw on %s', (_, path) => {
       let farDiffs = 0;
       for (let y = 0; y < height; y++) {
         for (let x = 0; x < width; x++) {
-          if (x > x0 - 6 && x < x1 + 6 && y > y0 - 6 && y < y1 + 6) continue;
+          if (x > x0 - 8 && x < x1 + 8 && y > y0 - 8 && y < y1 + 8) continue;
           if (!same(out, y * width + x)) farDiffs++;
         }
       }

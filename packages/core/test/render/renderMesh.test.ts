@@ -145,36 +145,6 @@ describe('renderMesh', () => {
     expect(() => renderMesh(t, new Float64Array(4), new Float64Array(4), new Uint32Array([0, 1, 2]), blank(2, 2))).toThrow(expect.objectContaining({ code: 'BAD_ARGUMENT' }));
     expect(() => renderMesh(t, new Float64Array(0), new Float64Array(0), new Uint32Array(0), { width: 3, height: 3, data: new Uint8Array(4) })).toThrow(expect.objectContaining({ code: 'BAD_ARGUMENT' }));
   });
-
-  it('is fast: a 1024×1024 picture, ~2000 triangles over all of it, under 30 ms', () => {
-    const [w, h] = [1024, 1024];
-    const texture = noise(w, h, (i) => (i % 7 === 0 ? 128 : 255));
-    const n = 32;
-    const vertices: number[] = [];
-    const triangles: number[] = [];
-    for (let j = 0; j <= n; j++) for (let i = 0; i <= n; i++) vertices.push((i * (w - 1)) / n, (j * (h - 1)) / n);
-    for (let j = 0; j < n; j++) {
-      for (let i = 0; i < n; i++) {
-        const a = j * (n + 1) + i;
-        triangles.push(a, a + 1, a + n + 2, a, a + n + 2, a + n + 1);
-      }
-    }
-    const rest = new Float64Array(vertices);
-    const deformed = rest.map((v) => v + 0.37);
-    const tris = new Uint32Array(triangles);
-    const out = blank(w, h);
-    const times: number[] = [];
-    for (let r = 0; r < 9; r++) {
-      out.data.fill(0);
-      const t0 = performance.now();
-      renderMesh(texture, rest, deformed, tris, out);
-      times.push(performance.now() - t0);
-    }
-    times.sort((a, b) => a - b);
-    console.log(`renderMesh 1024² full coverage, ${tris.length / 3} triangles: median ${times[4].toFixed(1)} ms, best ${times[0].toFixed(1)} ms`);
-    // The best of 9: other test files share the 2 cores, so the median measures them too.
-    expect(times[0]).toBeLessThan(30);
-  });
 });
 
 function distanceToPolygon(polygon: [number, number][], x: number, y: number): number {

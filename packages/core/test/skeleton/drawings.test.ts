@@ -62,7 +62,9 @@ describe('skeleton on the animated drawings', () => {
       const picture = await loadPicture(drawingPath(name, 'texture.png'));
       const rig = buildRig(picture);
       const { skeleton, axis } = rig;
-      expect(checkSkeleton(skeleton, { axis })).toEqual([]);
+      expect(checkSkeleton(skeleton, { axis, allowCycles: rig.holes.length > 0 })).toEqual([]);
+      // Connected, so its cycles are bones − joints + 1: one loop round each hole honoured, none otherwise.
+      expect(skeleton.bones.length / 2 - skeleton.jointKinds.length + 1).toBe(rig.holes.length);
       const mask = computeMask(picture).mask;
       const height = maskHeight(mask);
       const joints = annotatedJoints(readFileSync(drawingPath(name, 'char_cfg.yaml'), 'utf8'));
@@ -87,7 +89,9 @@ describe('skeleton on the kenney sprites', () => {
     for (const name of kenneyNames) {
       const picture = await loadPicture(kenneyPath(name));
       const rig = buildRig(picture);
-      expect(checkSkeleton(rig.skeleton, { axis: rig.axis })).toEqual([]);
+      expect(checkSkeleton(rig.skeleton, { axis: rig.axis, allowCycles: rig.holes.length > 0 })).toEqual([]);
+      // Connected, so its cycles are bones − joints + 1: one loop round each hole honoured, none otherwise.
+      expect(rig.skeleton.bones.length / 2 - rig.skeleton.jointKinds.length + 1, name).toBe(rig.holes.length);
       const ends = countKind(rig.skeleton, JointKind.end);
       lines.push(`${name} ${ends}`);
       expect(ends).toBeLessThanOrEqual(10);

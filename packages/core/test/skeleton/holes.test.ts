@@ -48,7 +48,7 @@ describe('buildSkeleton with holes', () => {
       expect(new Set(list).size).toBe(list.length);
       expect(Array.from(rig.skeleton.jointKinds).filter((k) => k === JointKind.end)).toHaveLength(1);
       // Without holes the same picture has a tree skeleton.
-      expect(cycles(buildRig(paintShapes({ width: 300, height: 300, capsules })).skeleton)).toBe(0);
+      expect(cycles(buildRig(paintShapes({ width: 300, height: 300, capsules }), { holes: false }).skeleton)).toBe(0);
     });
   }
 });

@@ -7,6 +7,7 @@ import { createMotion, type MotionName } from '../../../core/src/animate/createM
 import type { Animation, Easing } from '../../../core/src/animate/Animation.ts';
 import { deleteKeys, emptyAnimation, lastTime, hasAnyKey, hasKey, setEasing, setKeys, snapTime, type KeySelection } from '../model/keys.ts';
 import { deformationOf, type Deformation, type DeformMode } from '../model/deformation.ts';
+import { keyedPoints, keyedPose, keyTargets } from '../model/animatedPose.ts';
 import { triangleAt } from '../model/barycentric.ts';
 import type { Command, Doc, PictureInfo, PoseEdit, RigData, Snapshot } from '../model/types.ts';
 import type { ImagePoint, ToolContext, ToolState } from '../tools/ToolState.ts';
@@ -15,11 +16,23 @@ import { penIdle } from '../tools/pen/Idle.ts';
 import { ikIdle } from '../tools/ik/Idle.ts';
 import { arapIdle } from '../tools/arap/Idle.ts';
 import { toEditorError, type EditorError, type PipelineService } from './PipelineService.ts';
+import { skeletonIdle } from '../tools/skeleton/Idle.ts';
+import type { SkeletonContext, SkeletonDraft } from '../tools/skeleton/SkeletonContext.ts';
+import { skeletonEditCommand } from '../tools/skeleton/skeletonEditCommand.ts';
+import { editRootOf, skeletonEditsOf, skippedEditsOf, withSkeletonEdits } from '../tools/skeleton/editedRig.ts';
+import type { SkeletonEdit } from '../../../core/src/edit/skeletonEditsSchema.ts';
+import { cutIdle } from '../tools/cut/Idle.ts';
+import type { CutContext } from '../tools/cut/CutContext.ts';
+import { cutArrays, defaultLayers, moveToLayer, withCut } from '../tools/cut/cutActions.ts';
+import { pickCutPart } from '../../../core/src/cuts/pickCutPart.ts';
+import { pickPieceAt } from '../model/pieces.ts';
+import { attachAt } from '../tools/pieces/pieceActions.ts';
+import { applyPipelineSettings, attachmentsOf, changedLayers, pipelineSettingsOf, restoredLayers, withAttachments, type PipelineSettings, type SavedAttachment, type SavedLayer } from '../project/projectExtras.ts';
 
 /** The tools a user can hold. */
-export type ToolName = 'pose' | 'ik' | 'arap' | 'pen';
+export type ToolName = 'pose' | 'ik' | 'arap' | 'pen' | 'skeleton' | 'cut';
 
-const idleOf: Record<ToolName, ToolState> = { pose: poseIdle, ik: ikIdle, arap: arapIdle, pen: penIdle };
+const idleOf: Record<ToolName, ToolState> = { pose: poseIdle, ik: ikIdle, arap: arapIdle, pen: penIdle, skeleton: skeletonIdle, cut: cutIdle };
 
 /** Size of the canvas an outline is drawn on when there is no picture yet. */
 const defaultCanvas = { width: 1024, height: 768 };
@@ -39,6 +52,8 @@ export class Editor {
   draft: PoseEdit | null = null;
   /** The joint under the pointer in IK mode (a limb end that can be dragged). */
   hoverJoint: number | null = null;
+  /** The joint being dragged in the Skeleton tool, not yet committed. */
+  skeletonDraft: SkeletonDraft | null = null;
   /** The joint selected for the side panel (root, limits). */
   selectedJoint: number | null = null;
   /** The deformation vertex held in an ARAP drag. */
@@ -68,6 +83,14 @@ export class Editor {
   /** Each rig request takes a ticket; only the newest ticket's answer is used (stale results are ignored). */
   private ticket = 0;
   private nextPictureId = 1;
+  /** Depth of the rig's contour-CDT triangles (cut parts in front by default), for `depthRig`; see `partLayers`. */
+  private layers: { rig: RigData; layers: Int32Array } | null = null;
+  /** The part last picked (hovered or turned): what Bring to front / Send back move. */
+  lastPicked: PickedPart | null = null;
+  /** The piece "Attach to bone" waits to hang: the next click picks the bone (tools/pieces/pieceActions.ts); null: not armed. */
+  attachFrom: number | null = null;
+  /** Milliseconds, for the tools' double clicks (tests set their own). */
+  clock: () => number = () => globalThis.performance.now();
 
   constructor(private readonly pipeline: PipelineService) {}
 
@@ -130,8 +153,16 @@ export class Editor {
   animationPose(d: Deformation, time = this.time): FoldedPose {
     const a = this.doc.current.animation;
     if (!hasAnyKey(a) || a.boneCount !== d.hierarchy.boneHead.length) return restPose(d);
-    const sampled = sampleAnimation(a, time);
-    return { angles: sampled.angles, root: a.figure.length > 0 ? sampled.root : undefined, rest: d.mesh.vertices };
+    // Keyed IK targets and ARAP pins are re-solved at every time (core's solveKeyedIK / sculptKeyedPins).
+    return keyedPose(this.doc.current.rig!, d, this.weights(d), a, time, this.doc.current.limits);
+  }
+
+  /** Points of the animation's pose at `time` with keyed IK targets and pins re-solved (the onion skin's ghosts). */
+  keyedPointsAt(time: number): PosedPoints | null {
+    const rig = this.doc.current.rig;
+    const d = this.deformation();
+    if (!rig || !d) return null;
+    return posePoints(rig, d, this.weights(d), this.animationPose(d, time));
   }
 
   /** Points of a pose given as angles and a figure affine (the onion skin's keyed poses). */
@@ -184,7 +215,14 @@ export class Editor {
     this.time = time;
     this.selectedKey = { time, bone: null };
     this.notice = `key set at ${time.toFixed(2)} s`;
-    this.changeAnimation('set key', setKeys(a, time, pose.angles, pose.root), []);
+    const shown = this.posed();
+    const before = a;
+    const keyed = setKeys(a, time, pose.angles, pose.root);
+    const rig = s.rig, weights = this.weights(d);
+    const withTargets = shown
+      ? keyTargets(keyed, before, time, { rig, d, edits: s.pose, pins: s.pins, shown, poseAt: (t) => keyedPoints(rig, d, weights, before, t, s.limits) })
+      : keyed;
+    this.changeAnimation('set key', withTargets, []);
   }
 
   /** Deletes the selected key(s), or those at the current time when none is selected. */
@@ -268,6 +306,11 @@ export class Editor {
   pointerDown(p: ImagePoint): void {
     this.notice = '';
     if (this.playing) this.setPlaying(false);
+    if (this.attachFrom !== null) {
+      attachAt(this, p);
+      this.changed();
+      return;
+    }
     this.state = this.state.pointerDown?.(this.context, p) ?? this.state;
     this.changed();
   }
@@ -284,6 +327,7 @@ export class Editor {
 
   /** Escape, or the pointer left: abandon the gesture in progress. */
   cancel(): void {
+    this.attachFrom = null;
     this.state = this.state.cancel?.(this.context) ?? this.state;
     if (this.state.name === 'pose.idle') this.hover = null;
     this.changed();
@@ -302,8 +346,14 @@ export class Editor {
     this.hover = null;
     this.hoverJoint = null;
     this.arapHandle = null;
+    this.skeletonDraft = null;
     this.preview = null;
     this.draft = null;
+    // The skeleton is edited at rest: a pose on screen would put the joints elsewhere than they are grabbed.
+    if (tool === 'skeleton' && this.doc.current.pose.length > 0) {
+      this.resetPose();
+      this.notice = 'pose reset: the skeleton is edited at rest (undo brings the pose back)';
+    }
     this.changed();
   }
 
@@ -366,7 +416,20 @@ export class Editor {
    */
   openPicture(picture: PictureInfo, restore?: Restore): Promise<boolean> {
     const detail = restore?.detail ?? this.doc.current.detail;
-    return this.replaceRig(`opened ${picture.name}`, picture, detail, this.pipeline.rigForPicture(picture.id, detail), restore);
+    const cuts = cutArrays(restore?.cuts);
+    // A project's switches (Holes, Inner lines, Pieces, specks) go to the pipeline first; put back if it does not open.
+    const settingsBefore = restore?.settings ? applyPipelineSettings(this.pipeline, restore.settings) : null;
+    const opened = this.replaceRig(`opened ${picture.name}`, picture, detail, this.pipeline.rigForPicture(picture.id, detail, cuts), restore);
+    if (!settingsBefore) return opened;
+    return opened.then((ok) => {
+      if (!ok && this.lastError) applyPipelineSettings(this.pipeline, settingsBefore);
+      return ok;
+    });
+  }
+
+  /** The switches the pipeline builds rigs with now (what a project saves). */
+  pipelineSettings(): Partial<PipelineSettings> {
+    return pipelineSettingsOf(this.pipeline);
   }
 
   /** Builds a rig from a drawn outline and makes it the document. */
@@ -381,10 +444,43 @@ export class Editor {
   setDetail(detail: number): Promise<boolean> {
     const picture = this.doc.current.picture;
     if (!picture) return Promise.resolve(false);
+    const cuts = this.doc.current.cuts;
     const request = picture.stroke
-      ? this.pipeline.rigForStroke(picture.stroke, picture.width, picture.height, detail)
-      : this.pipeline.rigForPicture(picture.id, detail);
-    return this.replaceRig(`detail ${Math.round(detail * 100)}%`, picture, detail, request);
+      ? this.pipeline.rigForStroke(picture.stroke, picture.width, picture.height, detail, cutArrays(cuts))
+      : this.pipeline.rigForPicture(picture.id, detail, cutArrays(cuts));
+    return this.replaceRig(`detail ${Math.round(detail * 100)}%`, picture, detail, request, cuts?.length ? { detail, cuts } : undefined, true);
+  }
+
+  /** Adds a cut stroke (`[x0, y0, ...]`, image pixels) and re-runs the pipeline with every cut (undo takes it back). */
+  addCut(points: Float64Array): Promise<boolean> {
+    const s = this.doc.current;
+    const picture = s.picture;
+    if (!picture) return Promise.resolve(false);
+    const cuts = withCut(s.cuts, points);
+    const request = picture.stroke
+      ? this.pipeline.rigForStroke(picture.stroke, picture.width, picture.height, s.detail, cutArrays(cuts))
+      : this.pipeline.rigForPicture(picture.id, s.detail, cutArrays(cuts));
+    return this.replaceRig(`cut ${cuts.length}`, picture, s.detail, request, { detail: s.detail, cuts }, true);
+  }
+
+  /** Depth per contour-CDT triangle of the current rig (cut parts in front until moved); null without a rig. */
+  partLayers(): Int32Array | null {
+    const rig = this.doc.current.rig;
+    if (!rig) return null;
+    // Per contour-CDT triangle: rigs that share the mesh (skeleton edits, an attached piece) keep the depth order.
+    if (this.layers?.rig.mesh !== rig.mesh) this.layers = { rig, layers: defaultLayers(rig) };
+    return this.layers.layers;
+  }
+
+  /** Bring to front (+1) or Send back (−1) the part last picked; false when there is none. */
+  movePartDepth(direction: 1 | -1): boolean {
+    const layers = this.partLayers();
+    const part = this.lastPicked;
+    if (!layers || !part || part.triangles.length === 0) return false;
+    this.layers = { rig: this.doc.current.rig!, layers: moveToLayer(layers, part.triangles, direction) };
+    this.notice = direction > 0 ? 'part brought to front' : 'part sent back';
+    this.changed();
+    return true;
   }
 
   /** Fails visibly without touching the document (for errors found before the pipeline, e.g. decoding). */
@@ -393,7 +489,7 @@ export class Editor {
     this.changed();
   }
 
-  private async replaceRig(label: string, picture: PictureInfo, detail: number, request: Promise<RigData>, restore?: Restore): Promise<boolean> {
+  private async replaceRig(label: string, picture: PictureInfo, detail: number, request: Promise<RigData>, restore?: Restore, keepEdits = false): Promise<boolean> {
     const ticket = ++this.ticket;
     this.busy++;
     this.changed();
@@ -407,7 +503,19 @@ export class Editor {
       this.selectedJoint = null;
       this.selectedKey = null;
       this.playing = false;
-      this.commit({ type: 'replace', label, before, after: restoredSnapshot(picture, rig, detail, restore, (note) => (this.notice = note)) });
+      // The skeleton edits replay on the new rig (another detail keeps them where they still make sense).
+      const edits = restore?.skeletonEdits ?? (keepEdits ? skeletonEditsOf(before.rig) : []);
+      // So do the pieces' attachments and the changed depths of cut parts (a project's, or the rig's before a re-run).
+      const attachments = restore?.attachments ?? (keepEdits ? attachmentsOf(before.rig) : []);
+      const depth = restore?.partLayers ?? (keepEdits && before.rig && this.layers?.rig.mesh === before.rig.mesh ? changedLayers(before.rig, this.layers.layers) : []);
+      const linked = withAttachments(withSkeletonEdits(rig, edits), attachments);
+      const edited = linked.rig;
+      const after = restoredSnapshot(picture, edited, detail, restore, (note) => (this.notice = note));
+      const skipped = skippedEditsOf(edited).length;
+      if (edits.length > 0) this.notice = `${this.notice} — ${edits.length - skipped} of ${edits.length} skeleton edit(s) applied${skipped ? `, ${skipped} skipped (${edited.pieces ? 'not on several pieces: turn Pieces off' : 'no such joint at this detail'})` : ''}`;
+      if (linked.skipped > 0) this.notice = `${this.notice} — ${linked.skipped} attachment(s) left out (no such piece)`;
+      this.commit({ type: 'replace', label, before, after: { ...after, rootJoint: editRootOf(edited) ?? after.rootJoint } });
+      if (depth.length > 0) this.layers = { rig: edited, layers: restoredLayers(edited, depth) };
       if (!restore) this.time = 0;
       return true;
     } catch (e) {
@@ -422,7 +530,28 @@ export class Editor {
 
   // ---- the tools' view of the editor ------------------------------------------------------
 
-  private readonly context: ToolContext = {
+  /** Appends a skeleton edit as one undoable step; returns why it was skipped, or null when made. */
+  skeletonEdit(edit: SkeletonEdit): string | null {
+    const outcome = skeletonEditCommand(this.doc.current, edit);
+    if ('skipped' in outcome) return outcome.skipped;
+    this.commit(outcome.command);
+    return null;
+  }
+
+  /** Runs a Skeleton tool action (remove a joint, set the root) with the tools' view of the editor; redraws. */
+  skeletonAction<T>(action: (ctx: SkeletonContext) => T): T {
+    this.notice = '';
+    const result = action(this.context);
+    this.changed();
+    return result;
+  }
+
+  private readonly context: SkeletonContext & CutContext = {
+    skeletonEdit: (edit) => this.skeletonEdit(edit),
+    setSkeletonDraft: (draft) => {
+      this.skeletonDraft = draft;
+    },
+    now: () => this.clock(),
     pickAt: (p) => this.pickAt(p),
     jointAt: (j) => {
       const joints = this.posed()!.joints;
@@ -440,6 +569,9 @@ export class Editor {
     commit: (cmd) => this.commit(cmd),
     submitStroke: (points) => {
       void this.openStroke(points);
+    },
+    submitCut: (points: Float64Array) => {
+      void this.addCut(points);
     },
     rig: () => this.doc.current.rig,
     deformation: () => this.deformation(),
@@ -491,17 +623,42 @@ export class Editor {
     const points = this.posed();
     if (!rig || !points || rig.skeleton.bones.length === 0) return null;
     if (triangleAt(rig.mesh, points.vertices, p.x, p.y) < 0) return null;
-    return pickPart({ ...rig.skeleton, joints: points.joints }, { ...rig.mesh, vertices: points.vertices }, p.x, p.y);
+    if (rig.pieces) {
+      // Several pieces: the paper's pick on the piece under the pointer, at its posed place.
+      const d = this.deformation();
+      return (this.lastPicked = pickPieceAt({ ...rig, pieces: rig.pieces }, points.vertices, points.joints, d?.hierarchy, p.x, p.y));
+    }
+    // With cuts, at rest, the bone is found by its axis path as seen from the click (a cut part lies over the body).
+    const atRest = rig.cuts?.length && points.joints.every((v, i) => Math.abs(v - rig.skeleton.joints[i]) < 1e-6);
+    const part = atRest
+      ? pickCutPart(rig.skeleton, rig.mesh, rig.axis, rig.cuts!, p.x, p.y)
+      : pickPart({ ...rig.skeleton, joints: points.joints }, { ...rig.mesh, vertices: points.vertices }, p.x, p.y);
+    this.lastPicked = part;
+    return part;
   }
 }
 
 /** What a project brings back besides its picture. */
 export interface Restore {
   readonly detail: number;
+  /** The project's skeleton edits, replayed on the rebuilt rig. */
+  readonly skeletonEdits?: readonly SkeletonEdit[];
   readonly rootJoint?: number;
   readonly animation?: Animation;
   /** The still pose (local angle per bone and the figure's affine), or with `relative` unkeyed changes over the animation. */
   readonly pose?: { angles: Float64Array; root?: Float64Array; relative?: boolean };
+  /** Joint limits, 2 per bone (radians, NaN: none). */
+  readonly limits?: Float64Array;
+  /** ARAP pins' rest positions `[x0, y0, ...]`, image pixels (each takes the nearest deformation vertex). */
+  readonly pins?: Float64Array;
+  /** Cut strokes, kept as they came (image pixels). */
+  readonly cuts?: Snapshot['cuts'];
+  /** The pipeline switches to build with (set on the pipeline before the rig is asked for). */
+  readonly settings?: Partial<PipelineSettings>;
+  /** Pieces to hang on bones of other pieces, after the rig is built. */
+  readonly attachments?: readonly SavedAttachment[];
+  /** Changed depths of cut parts, `[x, y, layer]` per triangle. */
+  readonly partLayers?: readonly SavedLayer[];
 }
 
 /** The snapshot of a freshly built rig, with a project's root, animation and pose when they fit its skeleton. */
@@ -515,7 +672,36 @@ function restoredSnapshot(picture: PictureInfo, rig: RigData, detail: number, re
   const animation = restore.animation && fits(restore.animation.boneCount) ? restore.animation : undefined;
   const pose: PoseEdit[] = restore.pose && fits(restore.pose.angles.length) ? [{ type: 'setPose', ...restore.pose }] : [];
   if ((restore.animation && !animation) || (restore.pose && pose.length === 0)) note(`the project's animation is for another skeleton (${restore.animation?.boneCount} bones, this one has ${boneCount}): left out`);
-  return { ...base, rootJoint, animation, pose };
+  return { ...base, rootJoint, animation, pose, ...restoredExtras(rig, rootJoint, restore) };
+}
+
+/** A project's joint limits (when they fit the skeleton), pins (on the nearest deformation vertices) and cuts. */
+function restoredExtras(rig: RigData, rootJoint: number | undefined, restore: Restore): Pick<Snapshot, 'limits' | 'pins' | 'cuts'> {
+  const out: { limits?: Float64Array; pins?: Int32Array; cuts?: Snapshot['cuts'] } = {};
+  if (restore.limits && restore.limits.length === rig.skeleton.bones.length) out.limits = restore.limits;
+  if (restore.cuts && restore.cuts.length > 0) out.cuts = restore.cuts;
+  if (restore.pins && restore.pins.length >= 2) {
+    try {
+      out.pins = pinVertices(deformationOf(rig, rootJoint).mesh.vertices, restore.pins);
+    } catch {
+      // No deformation mesh, no pins: the editor says why when it next needs the mesh.
+    }
+  }
+  return out;
+}
+
+/** The deformation vertex nearest each point `[x0, y0, ...]` (each vertex once). */
+function pinVertices(vertices: Float64Array, points: Float64Array): Int32Array {
+  const out: number[] = [];
+  for (let i = 0; i + 1 < points.length; i += 2) {
+    let best = -1, bestDistance = Infinity;
+    for (let v = 0; v < vertices.length >> 1; v++) {
+      const d = (vertices[2 * v] - points[i]) ** 2 + (vertices[2 * v + 1] - points[i + 1]) ** 2;
+      if (d < bestDistance) (bestDistance = d), (best = v);
+    }
+    if (best >= 0 && !out.includes(best)) out.push(best);
+  }
+  return Int32Array.from(out);
 }
 
 /** Where the figure of a new animation turns: under the skeleton, at its horizontal middle (image pixels). */

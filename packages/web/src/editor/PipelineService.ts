@@ -8,10 +8,10 @@ export interface EditorError {
 
 /** Where rigs come from (the worker in the page; a direct call in tests). Rejects with an `EditorError`. */
 export interface PipelineService {
-  /** Rig of a picture registered before under `pictureId`, at `detail` in [0, 1]. */
-  rigForPicture(pictureId: number, detail: number): Promise<RigData>;
-  /** Rig of a closed outline `[x0, y0, ...]` on a `width` × `height` canvas. */
-  rigForStroke(points: Float64Array, width: number, height: number, detail: number): Promise<RigData>;
+  /** Rig of a picture registered before under `pictureId`, at `detail` in [0, 1], slit along `cuts` (`[x0, y0, ...]`, picture pixels). */
+  rigForPicture(pictureId: number, detail: number, cuts?: readonly Float64Array[]): Promise<RigData>;
+  /** Rig of a closed outline `[x0, y0, ...]` on a `width` × `height` canvas, slit along `cuts`. */
+  rigForStroke(points: Float64Array, width: number, height: number, detail: number, cuts?: readonly Float64Array[]): Promise<RigData>;
 }
 
 /** Turns anything thrown into an `EditorError`. */

@@ -1,8 +1,10 @@
 import { refineMesh, type DeformationMesh } from '../../../core/src/refine/refineMesh.ts';
+import { meshSpacing } from '../../../core/src/refine/meshSpacing.ts';
 import { buildBoneHierarchy, type BoneHierarchy } from '../../../core/src/hierarchy/buildBoneHierarchy.ts';
 import { computeSkinWeights, type SkinWeights } from '../../../core/src/skin/computeSkinWeights.ts';
 import { labelBoneRegions } from '../../../core/src/skin/labelBoneRegions.ts';
 import type { RigData } from './types.ts';
+import { pieceLabels, piecesHierarchy, pieceSkinWeights } from './pieces.ts';
 
 /** How the posed picture follows the bones. */
 export type DeformMode = 'smooth' | 'rigid';
@@ -39,12 +41,15 @@ export function deformationOf(rig: RigData, root?: number): Deformation {
   const key = root ?? -1;
   let d = table.get(key);
   if (!d) {
-    const hierarchy = buildBoneHierarchy(rig.skeleton, root);
+    // Several pieces: a forest, attached pieces hanging from their bones (model/pieces.ts).
+    const hierarchy = rig.pieces ? piecesHierarchy({ ...rig, pieces: rig.pieces }, root) : buildBoneHierarchy(rig.skeleton, root);
+    const rigid = rigidWeights(mesh, rig, hierarchy);
+    const smooth = computeSkinWeights(mesh, rig.mesh, rig.skeleton, hierarchy);
     d = {
       mesh,
       hierarchy,
-      smooth: computeSkinWeights(mesh, rig.mesh, rig.skeleton, hierarchy),
-      rigid: rigidWeights(mesh, rig, hierarchy),
+      smooth: rig.pieces ? pieceSkinWeights(mesh, rig.pieces, smooth, rigid) : smooth,
+      rigid,
       cdtVertexCount: rig.mesh.vertices.length >> 1,
     };
     table.set(key, d);
@@ -54,24 +59,17 @@ export function deformationOf(rig: RigData, root?: number): Deformation {
 
 /** The refined mesh at a density that gives about `targetVertices` vertices (never finer than core's default). */
 function refinedMesh(rig: RigData): DeformationMesh {
-  const v = rig.mesh.vertices;
-  const n = v.length >> 1;
-  let perimeter = 0;
-  let twice = 0;
-  for (let i = 0, j = n - 1; i < n; j = i++) {
-    perimeter += Math.hypot(v[2 * i] - v[2 * j], v[2 * i + 1] - v[2 * j + 1]);
-    twice += v[2 * j] * v[2 * i + 1] - v[2 * i] * v[2 * j + 1];
-  }
-  // refineMesh's own estimate: n + area / (0.866 h²), h = (perimeter / n) / density.
-  const spacing = perimeter / n;
-  const interiorAtOne = Math.abs(twice) / 2 / (0.866 * spacing * spacing);
+  const n = rig.mesh.vertices.length >> 1;
+  // refineMesh's own estimate at density 1: n + area / (0.866 h²), h = meshSpacing(…, 1); the count grows as density².
+  const { spacing, area } = meshSpacing(rig.mesh, 1);
+  const interiorAtOne = area / (0.866 * spacing * spacing);
   const density = Math.min(1, Math.max(0.05, Math.sqrt(Math.max(1, targetVertices - n) / Math.max(1, interiorAtOne))));
   return refineMesh(rig.mesh, { density });
 }
 
 /** The paper's rigid regions as skinning weights: each vertex moves with the bone of its CDT triangle only. */
 function rigidWeights(mesh: DeformationMesh, rig: RigData, hierarchy: BoneHierarchy): SkinWeights {
-  const labels = labelBoneRegions(rig.mesh, rig.skeleton, hierarchy);
+  const labels = rig.pieces ? pieceLabels({ ...rig, pieces: rig.pieces }, hierarchy) : labelBoneRegions(rig.mesh, rig.skeleton, hierarchy);
   const count = mesh.vertices.length >> 1;
   const boneCount = hierarchy.boneHead.length;
   const bones = new Uint16Array(4 * count);

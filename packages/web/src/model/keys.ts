@@ -82,7 +82,7 @@ export function setKeys(animation: Animation, time: number, angles: Float64Array
 export function hasKey(animation: Animation, selection: KeySelection): boolean {
   const at = (k: { time: number }) => Math.abs(k.time - selection.time) <= sameTime;
   if (selection.bone !== null) return animation.rotations.some((t) => t.bone === selection.bone && t.keys.some(at));
-  return animation.rotations.some((t) => t.keys.some(at)) || animation.figure.some(at);
+  return animation.rotations.some((t) => t.keys.some(at)) || animation.figure.some(at) || [...animation.ikTargets, ...animation.pins].some((t) => t.keys.some(at));
 }
 
 /** Removes the selected keys (tracks left empty are dropped). */
@@ -92,7 +92,9 @@ export function deleteKeys(animation: Animation, selection: KeySelection): Anima
     .map((t) => (selection.bone === null || t.bone === selection.bone ? { bone: t.bone, keys: t.keys.filter(keep) } : t))
     .filter((t) => t.keys.length > 0);
   const figure = selection.bone === null ? animation.figure.filter(keep) : animation.figure;
-  return { ...animation, rotations, figure };
+  // The summary row also takes the IK targets' and pins' keys at that time (tracks left empty are dropped).
+  const points = (tracks: Animation['pins']) => (selection.bone === null ? tracks.map((t) => ({ ...t, keys: t.keys.filter(keep) })).filter((t) => t.keys.length > 0) : tracks);
+  return { ...animation, rotations, figure, ikTargets: points(animation.ikTargets), pins: points(animation.pins) };
 }
 
 /** Sets the easing of the selected keys (the way from them to the next key). */
@@ -100,7 +102,8 @@ export function setEasing(animation: Animation, selection: KeySelection, easing:
   const ease = <K extends { time: number; easing: Easing }>(k: K): K => (Math.abs(k.time - selection.time) <= sameTime ? { ...k, easing } : k);
   const rotations = animation.rotations.map((t) => (selection.bone === null || t.bone === selection.bone ? { bone: t.bone, keys: t.keys.map(ease) } : t));
   const figure = selection.bone === null ? animation.figure.map(ease) : animation.figure;
-  return { ...animation, rotations, figure };
+  const points = (tracks: Animation['pins']) => (selection.bone === null ? tracks.map((t) => ({ ...t, keys: t.keys.map(ease) })) : tracks);
+  return { ...animation, rotations, figure, ikTargets: points(animation.ikTargets), pins: points(animation.pins) };
 }
 
 /** The easing of the selected keys (the first found), or null when there is no key there. */
@@ -117,11 +120,12 @@ export function easingAt(animation: Animation, selection: KeySelection): Easing 
 
 /** Every key time of the animation (rotations and figure), ascending, without repeats. */
 export function allKeyTimes(animation: Animation): number[] {
-  const times = [...animation.rotations.flatMap((t) => t.keys.map((k) => k.time)), ...animation.figure.map((k) => k.time)].sort((a, b) => a - b);
+  const points = [...animation.ikTargets, ...animation.pins].flatMap((t) => t.keys.map((k) => k.time));
+  const times = [...animation.rotations.flatMap((t) => t.keys.map((k) => k.time)), ...animation.figure.map((k) => k.time), ...points].sort((a, b) => a - b);
   return times.filter((t, i) => i === 0 || t - times[i - 1] > sameTime);
 }
 
 /** Whether the animation has any key at all. */
 export function hasAnyKey(animation: Animation | undefined): animation is Animation {
-  return !!animation && (animation.rotations.some((t) => t.keys.length > 0) || animation.figure.length > 0);
+  return !!animation && (animation.rotations.some((t) => t.keys.length > 0) || animation.figure.length > 0 || [...animation.ikTargets, ...animation.pins].some((t) => t.keys.length > 0));
 }

@@ -19,6 +19,10 @@ export interface RigData {
   readonly background: readonly [number, number, number];
   /** Analysis size / full size (1 when the picture was analysed at full resolution). */
   readonly analysisScale: number;
+  /** The cuts the pipeline made (the user's strokes and a drawing's inner lines), `[x0, y0, ...]` each; absent or empty: none. */
+  readonly cuts?: readonly Float64Array[];
+  /** With the Pieces setting and several pieces: where each merged piece's ids lie, and the attachments (see model/pieces.ts). */
+  readonly pieces?: import('./pieces.ts').PieceLayout;
 }
 
 /** Which picture the document is about; pixels live outside the model, keyed by `id`. */
@@ -68,6 +72,8 @@ export interface IKCommand {
 export interface ArapCommand {
   readonly type: 'arap';
   readonly shape: Float64Array;
+  /** The deformation-mesh vertex that was dragged (keyed as a pin with the document's pins by "Set key"). */
+  readonly handle?: number;
 }
 
 /**
@@ -98,6 +104,8 @@ export interface Snapshot {
   readonly limits?: Float64Array;
   /** ARAP pins: deformation-mesh vertex ids; absent: none. */
   readonly pins?: Int32Array;
+  /** Cut strokes (open polylines `[[x, y], ...]`, image pixels) from a project, kept so saving writes them back; absent: none. */
+  readonly cuts?: readonly (readonly (readonly [number, number])[])[];
   /** The keyframe animation over the rig's bones (core's `Animation`, times in seconds); absent: none. */
   readonly animation?: Animation;
 }

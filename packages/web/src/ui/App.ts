@@ -18,6 +18,12 @@ import { hasAnyKey } from '../model/keys.ts';
 import { Timeline } from './Timeline.ts';
 import { ExportDialog } from './ExportDialog.ts';
 import { installAutosave, isProjectFile, openProjectText, saveProjectFile } from './projectActions.ts';
+import { drawSkeletonDraft } from '../tools/skeleton/drawSkeletonDraft.ts';
+import { installSkeletonChrome } from '../tools/skeleton/skeletonChrome.ts';
+import { installCutChrome } from '../tools/cut/cutChrome.ts';
+import { installPiecesChrome } from '../tools/pieces/piecesChrome.ts';
+import { depthOrder } from '../tools/cut/depthOrder.ts';
+import { removeJoint, setRootEdit } from '../tools/skeleton/skeletonActions.ts';
 
 const paper: [number, number, number] = [247, 245, 240];
 const detailDebounceMs = 180;
@@ -67,6 +73,9 @@ export class App {
     this.bindPointer();
     this.bindChrome();
     this.bindFiles();
+    installSkeletonChrome(this);
+    installCutChrome(this);
+    installPiecesChrome(this);
     new ResizeObserver(() => this.resize()).observe($('stage'));
     this.resize();
   }
@@ -116,6 +125,7 @@ export class App {
     const s = this.editor.current;
     const rig = s.rig;
     if (rig !== this.shownRig) this.showRig(rig, s.picture);
+    else if (rig && this.editor.partLayers() !== this.shownLayers) this.showDepth(rig);
     const frame = s.picture ?? (rig ? rig : null);
     const ed = this.editor;
     const points = ed.shown();
@@ -129,11 +139,12 @@ export class App {
       hover: ed.hover, angle: ed.preview?.angle ?? null, stroke: ed.stroke,
       root: d ? d.hierarchy.root : null,
       selectedJoint: ed.selectedJoint,
-      hoverJoint: ed.tool === 'ik' ? ed.hoverJoint : null,
+      hoverJoint: ed.tool === 'ik' || ed.tool === 'skeleton' ? ed.hoverJoint : null,
       ikTarget: ed.draft?.type === 'ik' ? ed.draft.target : null,
       pins: ed.tool === 'arap' ? ed.current.pins ?? null : null,
       handle: ed.arapHandle,
     });
+    if (rig && ed.skeletonDraft) drawSkeletonDraft(this.overlay, this.view, this.dpr, rig, ed.skeletonDraft);
     this.drawOnion();
     updateChrome(this);
     this.timeline.update();
@@ -145,8 +156,9 @@ export class App {
     const s = ed.current;
     if (!this.timeline.onion || ed.playing || !s.rig || !hasAnyKey(s.animation)) return;
     const onion = onionSkinPoses(s.animation, ed.time);
-    const previous = onion.previous && ed.pointsOf(onion.previous);
-    const next = onion.next && ed.pointsOf(onion.next);
+    // The keyed poses with their IK targets and pins re-solved, as playback shows them.
+    const previous = onion.previousTime !== undefined && ed.keyedPointsAt(onion.previousTime);
+    const next = onion.nextTime !== undefined && ed.keyedPointsAt(onion.nextTime);
     if (previous) drawGhost(this.overlay, this.view, this.dpr, s.rig, previous, 'rgba(244, 162, 97, 0.75)');
     if (next) drawGhost(this.overlay, this.view, this.dpr, s.rig, next, 'rgba(58, 134, 255, 0.6)');
   }
@@ -189,6 +201,17 @@ export class App {
     this.editor.setTime((((f % count) + count) % count) / a.fps);
   }
 
+  /** Depth of the rig's parts (cut parts in front, Bring to front / Send back) last given to the renderer. */
+  private shownLayers: Int32Array | null = null;
+
+  /** The picture is mapped on the refined deformation mesh (the CDT itself if that cannot be built), drawn in depth order. */
+  private showDepth(rig: RigData): void {
+    const d = this.editor.deformation();
+    const mesh = d ? d.mesh : rig.mesh;
+    this.shownLayers = this.editor.partLayers();
+    this.renderer.setMesh(mesh.vertices, depthOrder(mesh, this.shownLayers), rig.width, rig.height);
+  }
+
   /** A new rig (or picture) is shown: mesh, texture and plate change. */
   private showRig(rig: RigData | null, picture: PictureInfo | null): void {
     this.shownRig = rig;
@@ -200,9 +223,7 @@ export class App {
       return;
     }
     // The picture is mapped on the refined deformation mesh (the CDT itself if that cannot be built).
-    const d = this.editor.deformation();
-    const mesh = d ? d.mesh : rig.mesh;
-    this.renderer.setMesh(mesh.vertices, mesh.triangles, rig.width, rig.height);
+    this.showDepth(rig);
     this.axisBinding = bindPoints(rig.mesh, rig.axis.vertices, rig.axis.vertexTriangles);
     if (picture.kind === 'stroke') {
       let tex = this.plates.get(rig);
@@ -277,13 +298,24 @@ export class App {
       case 'tool-pen': ed.setTool('pen'); break;
       case 'tool-ik': ed.setTool('ik'); break;
       case 'tool-arap': ed.setTool('arap'); break;
-      case 'set-root': if (ed.selectedJoint !== null) ed.setRoot(ed.selectedJoint); break;
+      case 'tool-skeleton': ed.setTool('skeleton'); break;
+      case 'tool-cut': ed.setTool('cut'); break;
+      case 'part-front': ed.movePartDepth(1); break;
+      case 'part-back': ed.movePartDepth(-1); break;
+      case 'set-root': if (ed.selectedJoint !== null) {
+        const j = ed.selectedJoint;
+        if (ed.tool === 'skeleton') ed.skeletonAction((ctx) => setRootEdit(ctx, j));
+        else ed.setRoot(j);
+      } break;
       case 'toggle-rigid': ed.setDeformMode(ed.deformMode === 'smooth' ? 'rigid' : 'smooth'); break;
       case 'cancel': if (this.exporter.job) this.exporter.cancel(); ed.cancel(); ed.lastError = null; this.requestFrame(); break;
       case 'play': this.play(!ed.playing); break;
       case 'loop': ed.setTiming({ loop: !(ed.current.animation?.loop ?? true) }); break;
       case 'set-key': ed.setKey(); break;
-      case 'delete-key': ed.deleteKey(); break;
+      case 'delete-key': if (ed.tool === 'skeleton' && ed.selectedJoint !== null) {
+        const j = ed.selectedJoint;
+        ed.skeletonAction((ctx) => removeJoint(ctx, j));
+      } else ed.deleteKey(); break;
       case 'frame-back': this.stepFrame(-1); break;
       case 'frame-next': this.stepFrame(1); break;
       case 'save': void saveProjectFile(this); break;

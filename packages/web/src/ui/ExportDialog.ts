@@ -98,6 +98,8 @@ export class ExportDialog {
     // The worker rebuilds the rig the editor shows: same analysis copy, same detail, same root.
     const k = Math.min(1, analysisSide / Math.max(bitmap.width, bitmap.height));
     const copy = await createImageBitmap(bitmap, { resizeWidth: Math.max(1, Math.round(bitmap.width * k)), resizeHeight: Math.max(1, Math.round(bitmap.height * k)), resizeQuality: 'high' });
+    // The frames are drawn from the full-size picture (the rig is scaled up to it in the worker).
+    const full = k < 1 ? await createImageBitmap(bitmap) : undefined;
     const size = width >= 8 && height >= 8 ? { width: Math.min(4096, width), height: Math.min(4096, height) } : undefined;
     const name = (a.name || 'animation').replace(/[^\w.-]+/g, '-');
     this.status = 'running';
@@ -106,7 +108,7 @@ export class ExportDialog {
     $('export-bar').style.width = '0%';
     $('export-stage').textContent = 'Starting…';
     const job = startExport(
-      { format, bitmap: copy, fullWidth: s.picture.width, fullHeight: s.picture.height, detail: s.detail, root: s.rootJoint, animation: a, size, background, name },
+      { format, bitmap: copy, full, fullWidth: s.picture.width, fullHeight: s.picture.height, detail: s.detail, root: s.rootJoint, limits: s.limits, animation: a, size, background, name },
       (done, total, stage) => {
         this.progress = { done, total };
         $('export-bar').style.width = `${Math.round((100 * done) / Math.max(1, total))}%`;

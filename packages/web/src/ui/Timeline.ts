@@ -49,6 +49,16 @@ export class Timeline {
     return (this.editor.current.animation?.rotations ?? []).filter((t) => t.keys.length > 0).map((t) => t.bone);
   }
 
+  /** Rows of keyed IK targets and ARAP pins, below the bones: their keys select like the "All keys" row's. */
+  private targetRows(): { label: string; times: number[] }[] {
+    const a = this.editor.current.animation;
+    if (!a) return [];
+    return [
+      ...a.ikTargets.filter((t) => t.keys.length > 0).map((t) => ({ label: `IK joint ${t.id}`, times: t.keys.map((k) => k.time) })),
+      ...a.pins.filter((t) => t.keys.length > 0).map((t) => ({ label: `pin ${t.id + 1}`, times: t.keys.map((k) => k.time) })),
+    ];
+  }
+
   private xOf(time: number, width: number, duration: number): number {
     return labelWidth + (time / duration) * (width - labelWidth - rightPad);
   }
@@ -95,9 +105,10 @@ export class Timeline {
     if (!a || y < rulerHeight) return null;
     const row = Math.floor((y - rulerHeight) / rowHeight);
     const rows = this.rows();
-    const bone = row === 0 ? null : rows[row - 1];
+    const target = row > rows.length ? this.targetRows()[row - rows.length - 1] : undefined;
+    const bone = row === 0 || target ? null : rows[row - 1];
     if (bone === undefined) return null;
-    const times = bone === null ? allKeyTimes(a) : a.rotations.find((t) => t.bone === bone)!.keys.map((k) => k.time);
+    const times = target ? target.times : bone === null ? allKeyTimes(a) : a.rotations.find((t) => t.bone === bone)!.keys.map((k) => k.time);
     let best: number | null = null;
     for (const t of times) {
       if (Math.abs(this.xOf(t, width, a.duration) - x) <= 6 && (best === null || Math.abs(this.xOf(t, width, a.duration) - x) < Math.abs(this.xOf(best, width, a.duration) - x))) best = t;
@@ -130,8 +141,9 @@ export class Timeline {
     const ed = this.editor;
     const a = ed.current.animation;
     const rows = this.rows();
+    const targets = this.targetRows();
     const width = this.canvas.clientWidth;
-    const height = rulerHeight + rowHeight * (1 + rows.length) + 2;
+    const height = rulerHeight + rowHeight * (1 + rows.length + targets.length) + 2;
     const dpr = window.devicePixelRatio || 1;
     const key = `${width}|${height}|${dpr}|${ed.time}|${JSON.stringify(ed.selectedKey)}|${a ? a.duration + ':' + a.fps : ''}`;
     if (key === this.last && a === this.drawnAnimation) return;
@@ -169,7 +181,7 @@ export class Timeline {
       g.fillText(`${+t.toFixed(2)}s`, x + 3, 8);
     }
     // Rows.
-    const labels = ['All keys', ...rows.map((b) => `bone ${b}`)];
+    const labels = ['All keys', ...rows.map((b) => `bone ${b}`), ...targets.map((t) => t.label)];
     labels.forEach((label, i) => {
       const y = rulerHeight + i * rowHeight;
       g.fillStyle = i % 2 ? '#fbfaf8' : '#ffffff';
@@ -180,6 +192,7 @@ export class Timeline {
     if (a) {
       this.diamonds(allKeyTimes(a), 0, null, width, duration);
       rows.forEach((bone, i) => this.diamonds(a.rotations.find((t) => t.bone === bone)!.keys.map((k) => k.time), i + 1, bone, width, duration));
+      targets.forEach((t, i) => this.diamonds(t.times, rows.length + 1 + i, null, width, duration));
     }
     // Playhead.
     const x = Math.round(this.xOf(ed.time, width, duration)) + 0.5;

@@ -1,6 +1,9 @@
 import { JointKind } from '../../../core/src/types.ts';
 import type { PictureInfo, RigData } from '../model/types.ts';
 import type { App } from './App.ts';
+import { updateSkeletonChrome } from '../tools/skeleton/skeletonChrome.ts';
+import { updateCutChrome } from '../tools/cut/cutChrome.ts';
+import { updatePiecesChrome } from '../tools/pieces/piecesChrome.ts';
 
 /** The element with this id (the page's markup is fixed in index.html). */
 export function $<T extends HTMLElement = HTMLElement>(id: string): T {
@@ -46,6 +49,10 @@ const hints: Record<string, string> = {
   'ik.dragging': 'Following… release to keep the pose, Esc to cancel.',
   'arap.idle': 'ARAP: click to place or remove a pin; drag any point, the pins hold.',
   'arap.dragging': 'Pulling… release to keep the shape, Esc to cancel.',
+  'skeleton.idle': 'Skeleton: drag a joint; double-click a bone to add one; Delete or right-click removes; G: root.',
+  'skeleton.dragging': 'Moving the joint… release to keep it, Esc to cancel.',
+  'cut.idle': 'Cut: draw along the line where a part lies over the body (an arm across the chest); it becomes a limb of its own.',
+  'cut.drawing': 'Cutting… let go to slit the mesh along the stroke.',
 };
 
 /** Brings toolbar, panel and status line in line with the editor. */
@@ -57,13 +64,16 @@ export function updateChrome(app: App): void {
   $('tool-ik').setAttribute('aria-pressed', String(ed.tool === 'ik'));
   $('tool-arap').setAttribute('aria-pressed', String(ed.tool === 'arap'));
   $<HTMLInputElement>('rigid').checked = ed.deformMode === 'rigid';
+  updateSkeletonChrome(app);
+  updateCutChrome(app);
+  updatePiecesChrome(app);
   updateJointPanel(app);
   $<HTMLButtonElement>('undo').disabled = ed.doc.done.length === 0;
   $<HTMLButtonElement>('redo').disabled = ed.doc.undone.length === 0;
   $<HTMLButtonElement>('reset').disabled = ed.current.pose.length === 0;
   $('busy').hidden = ed.busy === 0;
   const overlay = app.overlay.canvas;
-  overlay.className = ed.tool === 'pen' || ed.tool === 'arap' ? 'pen'
+  overlay.className = ed.tool === 'pen' || ed.tool === 'arap' || ed.tool === 'cut' ? 'pen'
     : /\.(rotating|dragging)$/.test(state) ? 'rotating'
     : state === 'pose.hovering' || (ed.tool === 'ik' && ed.hoverJoint !== null) ? 'hovering' : '';
   for (const [layer, on] of Object.entries(app.layers)) $<HTMLInputElement>(`layer-${layer}`).checked = on;

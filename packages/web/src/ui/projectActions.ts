@@ -28,7 +28,7 @@ export async function currentProjectText(app: App): Promise<string | null> {
   const png = await pngOf(app.sources.get(s.picture.id), app.bitmaps.get(s.picture.id));
   if (!png) return null;
   const d = ed.deformation();
-  return projectText(s, png, ed.folded(), d && hasAnyKey(s.animation) ? ed.animationPose(d) : null);
+  return projectText(s, png, ed.folded(), d && hasAnyKey(s.animation) ? ed.animationPose(d) : null, { settings: ed.pipelineSettings(), layers: ed.partLayers() });
 }
 
 /** "Save project": downloads `<name>.hone.json`. */
@@ -71,18 +71,22 @@ export async function openProjectText(app: App, text: string, name: string, kind
 export function installAutosave(app: App): void {
   let timer: ReturnType<typeof setTimeout> | undefined;
   let savedDoc = app.editor.doc;
+  // Bring to front / Send back change the depth order outside the document: saved too.
+  let savedLayers = app.editor.partLayers();
   app.editor.subscribe(() => {
-    if (app.editor.doc === savedDoc || !app.autosaveEnabled) return;
+    if ((app.editor.doc === savedDoc && app.editor.partLayers() === savedLayers) || !app.autosaveEnabled) return;
     clearTimeout(timer);
     timer = setTimeout(async () => {
       timer = undefined;
       const doc = app.editor.doc;
+      const layers = app.editor.partLayers();
       try {
         const text = await currentProjectText(app);
         const picture = app.editor.current.picture;
         if (!text || !picture) return;
         await saveWork({ text, name: picture.name, kind: picture.kind === 'sample' ? 'sample' : 'file', savedAt: Date.now() });
         savedDoc = doc;
+        savedLayers = layers;
         app.autosaves++;
       } catch (e) {
         app.editor.notice = `autosave failed: ${(e as Error).message ?? e}`;

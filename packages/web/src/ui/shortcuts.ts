@@ -2,7 +2,8 @@
 export type Action =
   | 'undo' | 'redo' | 'reset' | 'open' | 'tool-pose' | 'tool-pen' | 'tool-ik' | 'tool-arap' | 'set-root' | 'toggle-rigid' | 'cancel'
   | 'layer-contour' | 'layer-triangles' | 'layer-axis' | 'layer-skeleton' | 'detail-down' | 'detail-up'
-  | 'play' | 'loop' | 'set-key' | 'delete-key' | 'frame-back' | 'frame-next' | 'save' | 'export';
+  | 'play' | 'loop' | 'set-key' | 'delete-key' | 'frame-back' | 'frame-next' | 'save' | 'export' | 'tool-skeleton'
+  | 'tool-cut' | 'part-front' | 'part-back';
 
 /** Maps a key event to an action (null: not ours). */
 export function actionOf(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'shiftKey' | 'altKey'>): Action | null {
@@ -19,6 +20,8 @@ export function actionOf(e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 
     case 'p': return 'tool-pen';
     case 'i': return 'tool-ik';
     case 'a': return 'tool-arap';
+    case 'b': return 'tool-skeleton';
+    case 'c': return 'tool-cut';
     case 'g': return 'set-root';
     case 'k': return 'toggle-rigid';
     case 'r': return 'reset';

@@ -9,7 +9,7 @@ export interface ExportJob {
   cancel(): void;
 }
 
-/** Starts an export; `onProgress` hears each step. The request's bitmap is transferred. */
+/** Starts an export; `onProgress` hears each step. The request's bitmaps are transferred. */
 export function startExport(request: ExportRequest, onProgress: (done: number, total: number, stage: string) => void): ExportJob {
   const worker = new Worker(new URL('./exportWorker.ts', import.meta.url), { type: 'module' });
   let settle: (v: { files: readonly ExportFile[]; note?: string; ms: number } | null) => void = () => {};
@@ -32,7 +32,7 @@ export function startExport(request: ExportRequest, onProgress: (done: number, t
     worker.terminate();
     fail({ code: 'WORKER_FAILED', message: `the export worker failed: ${event.message}` });
   };
-  worker.postMessage(request, [request.bitmap]);
+  worker.postMessage(request, request.full ? [request.bitmap, request.full] : [request.bitmap]);
   return {
     result,
     cancel() {

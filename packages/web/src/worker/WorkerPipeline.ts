@@ -12,10 +12,21 @@ export class WorkerPipeline implements PipelineService {
   private readonly pending = new Map<number, { resolve: (rig: RigData) => void; reject: (e: EditorError) => void }>();
   /** Analysis copies waiting to be sent with a picture's first request. */
   private readonly fresh = new Map<number, { bitmap: ImageBitmap; width: number; height: number }>();
-  /** Per rig of an opaque picture: what lies behind the character (see fillBehind.ts). */
-  private readonly fills = new WeakMap<RigData, ImageBitmap>();
+  /**
+   * Per rig of an opaque picture: what lies behind the character (see fillBehind.ts). Keyed by the rig's mesh, which
+   * rigs derived from it share (a piece attached, skeleton edits), so they keep the fill.
+   */
+  private readonly fills = new WeakMap<object, ImageBitmap>();
   /** Milliseconds the worker spent on the last rig. */
   lastMs = 0;
+  /** Whether the pipeline honours the character's holes (the Holes setting); applies from the next request. */
+  holes = true;
+  /** Whether a drawing's inner lines are used as cuts (the Inner lines setting); applies from the next request. */
+  innerLines = true;
+  /** Whether every piece is rigged, merged into one rig (the Pieces setting); applies from the next request. */
+  pieces = false;
+  /** With `pieces`: pieces under this fraction of the largest are specks, dropped (the speck setting). */
+  minPieceArea = 0.02;
 
   constructor() {
     this.worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
@@ -26,7 +37,7 @@ export class WorkerPipeline implements PipelineService {
       this.pending.delete(res.id);
       if (res.ok) {
         this.lastMs = res.ms;
-        if (res.fill) this.fills.set(res.rig, res.fill);
+        if (res.fill) this.fills.set(res.rig.mesh, res.fill);
         p.resolve(res.rig);
       } else p.reject(res.error);
     };
@@ -49,20 +60,23 @@ export class WorkerPipeline implements PipelineService {
 
   /** What lies behind the character of a rig from an opaque picture, at analysis size; null if none. */
   fillOf(rig: RigData): ImageBitmap | null {
-    return this.fills.get(rig) ?? null;
+    return this.fills.get(rig.mesh) ?? null;
   }
 
-  rigForPicture(pictureId: number, detail: number): Promise<RigData> {
+  rigForPicture(pictureId: number, detail: number, cuts?: readonly Float64Array[]): Promise<RigData> {
     const f = this.fresh.get(pictureId);
     this.fresh.delete(pictureId);
-    const req: WorkerRequest = { type: 'picture', id: this.nextId++, pictureId, detail, bitmap: f?.bitmap, fullWidth: f?.width, fullHeight: f?.height };
+    const req: WorkerRequest = {
+      type: 'picture', id: this.nextId++, pictureId, detail, holes: this.holes, bitmap: f?.bitmap, fullWidth: f?.width, fullHeight: f?.height,
+      cuts: cuts ?? [], innerLines: this.innerLines, pieces: this.pieces, minPieceArea: this.minPieceArea,
+    };
     return this.send(req, f ? [f.bitmap] : []);
   }
 
-  rigForStroke(points: Float64Array, width: number, height: number, detail: number): Promise<RigData> {
+  rigForStroke(points: Float64Array, width: number, height: number, detail: number, cuts?: readonly Float64Array[]): Promise<RigData> {
     // Copy: the document keeps its own points for re-runs.
     const copy = points.slice();
-    return this.send({ type: 'stroke', id: this.nextId++, points: copy, width, height, detail }, [copy.buffer]);
+    return this.send({ type: 'stroke', id: this.nextId++, points: copy, width, height, detail, holes: this.holes, cuts: cuts ?? [] }, [copy.buffer]);
   }
 
   private send(req: WorkerRequest, transfer: Transferable[]): Promise<RigData> {

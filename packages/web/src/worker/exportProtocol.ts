@@ -9,9 +9,16 @@ export interface ExportRequest {
   readonly format: ExportFormat;
   /** The picture at the size its rig was analysed at (the worker keeps nothing between exports). */
   readonly bitmap: ImageBitmap;
+  /**
+   * The picture at full size: the texture the frames are drawn from (the rig is built on `bitmap` and scaled up to
+   * it, as the editor does). Absent: `bitmap` is the texture too (the animation is then scaled down to it).
+   */
+  readonly full?: ImageBitmap;
   /** The picture's full size: the animation's pixel values (figure pivot and offsets) are in these pixels. */
   readonly fullWidth: number;
   readonly fullHeight: number;
+  /** Joint limits, 2 per bone (radians, NaN: none), for keyed IK targets; absent: none. */
+  readonly limits?: Float64Array;
   readonly detail: number;
   /** The hierarchy's root joint (undefined: core's default), as in the editor. */
   readonly root?: number;

@@ -3,7 +3,9 @@
 // The steps mirror the CLI's `hone export` (packages/cli/src/commands/export.ts).
 import { buildRig } from '../../../core/src/pipeline/buildRig.ts';
 import type { Animation } from '../../../core/src/animate/Animation.ts';
-import type { Picture } from '../../../core/src/types.ts';
+import type { Mask, Picture } from '../../../core/src/types.ts';
+import type { RigData } from '../model/types.ts';
+import { scaleMask, scaleRig } from './scaleRig.ts';
 import { chooseDeformation } from '../../../core/src/export/chooseDeformation.ts';
 import { cutoutTexture } from '../../../core/src/export/cutoutTexture.ts';
 import { fitLayout } from '../../../core/src/export/fitLayout.ts';
@@ -31,12 +33,9 @@ self.onmessage = async (event: MessageEvent<ExportRequest>) => {
 
 async function runExport(req: ExportRequest): Promise<{ files: ExportFile[]; note?: string }> {
   post({ type: 'progress', done: 0, total: 1, stage: 'Building the puppet' });
-  const picture = pictureOf(req.bitmap);
-  const rig = buildRig(picture, { detail: req.detail });
-  if (!rig.mask) throw { code: 'INTERNAL', message: 'the picture has no mask' };
-  const animation = scaledAnimation(req.animation, picture.width / req.fullWidth, picture.height / req.fullHeight);
-  const chosen = chooseDeformation(rig, animation, req.root !== undefined ? { root: req.root } : {});
-  const texture = cutoutTexture(picture, rig.mask);
+  const { rig, picture, mask, animation, radius } = fullSizeRig(req);
+  const chosen = chooseDeformation(rig, animation, { ...(req.root !== undefined ? { root: req.root } : {}), ...(req.limits ? { limits: req.limits } : {}) });
+  const texture = cutoutTexture(picture, mask, radius);
   if (req.format === 'gltf') {
     const glb = await encodeGlb(chosen.puppet, animation, encodePng(texture), { width: picture.width, height: picture.height });
     return { files: [{ name: `${req.name}.glb`, type: 'model/gltf-binary', bytes: glb }], note: chosen.reason };
@@ -72,6 +71,23 @@ function encode(req: ExportRequest, frames: Picture[], animation: Animation): Ex
   }
 }
 
+/**
+ * The rig the editor shows, at the picture's full size: built on the analysis copy (same detail, so the same
+ * skeleton and bone ids as the editor's) and scaled up (`scaleRig`, `scaleMask`), the texture being the full picture.
+ * Without a full-size bitmap the analysis copy is the texture and the animation is scaled down to it instead.
+ */
+function fullSizeRig(req: ExportRequest): { rig: { mesh: RigData['mesh']; skeleton: RigData['skeleton'] }; picture: Picture; mask: Mask; animation: Animation; radius: number } {
+  const analysed = pictureOf(req.bitmap);
+  const built = buildRig(analysed, { detail: req.detail });
+  if (!built.mask) throw { code: 'INTERNAL', message: 'the picture has no mask' };
+  if (!req.full) return { rig: built, picture: analysed, mask: built.mask, animation: scaledAnimation(req.animation, analysed.width / req.fullWidth, analysed.height / req.fullHeight), radius: 1 };
+  const picture = pictureOf(req.full);
+  const rig = scaleRig(built, picture.width, picture.height, [0, 0, 0]);
+  // The analysis mask scaled up has its edge up to half an analysis pixel off: the cut-out keeps that much more.
+  const radius = Math.max(1, Math.ceil(picture.width / analysed.width));
+  return { rig, picture, mask: scaleMask(built.mask, picture.width, picture.height), animation: req.animation, radius };
+}
+
 /** Straight RGBA pixels of a bitmap (getImageData un-premultiplies). */
 function pictureOf(bitmap: ImageBitmap): Picture {
   const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
@@ -81,12 +97,24 @@ function pictureOf(bitmap: ImageBitmap): Picture {
   return { width: canvas.width, height: canvas.height, data: g.getImageData(0, 0, canvas.width, canvas.height).data };
 }
 
-/** The animation with its pixel values (figure pivot and offsets) moved from full-size to analysis pixels. */
+/** The animation with its pixel values (figure pivot and offsets, IK and pin targets, pin anchors) moved from full-size to analysis pixels. */
 function scaledAnimation(a: Animation, sx: number, sy: number): Animation {
   if (sx === 1 && sy === 1) return a;
+  const at = (x: number, y: number): [number, number] => [(x + 0.5) * sx - 0.5, (y + 0.5) * sy - 0.5];
+  const track = (t: Animation['pins'][number]) => ({
+    ...t,
+    keys: t.keys.map((k) => ({ ...k, ...pointOf(at(k.x, k.y)) })),
+    ...(t.anchor ? { anchor: at(t.anchor[0], t.anchor[1]) } : {}),
+  });
   return {
     ...a,
-    figurePivot: [(a.figurePivot[0] + 0.5) * sx - 0.5, (a.figurePivot[1] + 0.5) * sy - 0.5],
+    figurePivot: at(a.figurePivot[0], a.figurePivot[1]),
     figure: a.figure.map((k) => ({ ...k, x: k.x * sx, y: k.y * sy })),
+    ikTargets: a.ikTargets.map(track),
+    pins: a.pins.map(track),
   };
+}
+
+function pointOf([x, y]: [number, number]): { x: number; y: number } {
+  return { x, y };
 }

@@ -13,6 +13,15 @@ export type WorkerRequest =
       readonly fullWidth?: number;
       readonly fullHeight?: number;
       readonly detail: number;
+      /** Honour the character's holes (core's `RigOptions.holes`). */
+      readonly holes?: boolean;
+      /** Cut strokes `[x0, y0, ...]` in full-resolution picture pixels (core's `RigOptions.cuts`). */
+      readonly cuts?: readonly Float64Array[];
+      /** Use a drawing's inner lines as cuts (core's `RigOptions.innerLines`, default true). */
+      readonly innerLines?: boolean;
+      /** Rig every piece, specks under `minPieceArea` of the largest dropped (core's `RigOptions.pieces`). */
+      readonly pieces?: boolean;
+      readonly minPieceArea?: number;
     }
   | {
       readonly type: 'stroke';
@@ -21,6 +30,8 @@ export type WorkerRequest =
       readonly width: number;
       readonly height: number;
       readonly detail: number;
+      readonly holes?: boolean;
+      readonly cuts?: readonly Float64Array[];
     };
 
 /** Worker → page. */

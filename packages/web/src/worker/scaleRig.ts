@@ -1,4 +1,5 @@
 import type { Rig } from '../../../core/src/pipeline/buildRig.ts';
+import type { Mask } from '../../../core/src/types.ts';
 import type { RigData } from '../model/types.ts';
 
 /**
@@ -26,6 +27,7 @@ export function scaleRig(rig: Rig, fullWidth: number, fullHeight: number, backgr
     mesh: { ...rig.mesh, vertices: map(rig.mesh.vertices) },
     axis: { ...rig.axis, vertices: map(rig.axis.vertices), vertexWidths: widths },
     skeleton: { ...rig.skeleton, joints: map(rig.skeleton.joints) },
+    cuts: (rig.cuts ?? []).map(map),
     background,
     analysisScale: rig.width / fullWidth,
   };
@@ -40,4 +42,27 @@ export function rigBuffers(rig: RigData): ArrayBuffer[] {
     rig.skeleton.bonePaths, rig.skeleton.bonePathStarts,
   ];
   return [...new Set(arrays.map((a) => a.buffer as ArrayBuffer))];
+}
+
+/**
+ * A mask at analysis size resampled to full size: bilinear on the 0/1 values at the pixel's analysis position
+ * (the same centre mapping as `scaleRig`), kept where ≥ 0.5, so the edge is smooth rather than blocky.
+ */
+export function scaleMask(mask: Mask, fullWidth: number, fullHeight: number): Mask {
+  if (mask.width === fullWidth && mask.height === fullHeight) return mask;
+  const out = new Uint8Array(fullWidth * fullHeight);
+  const kx = mask.width / fullWidth, ky = mask.height / fullHeight;
+  const { data, width, height } = mask;
+  for (let y = 0; y < fullHeight; y++) {
+    const v = Math.min(height - 1, Math.max(0, (y + 0.5) * ky - 0.5));
+    const y0 = Math.floor(v), y1 = Math.min(height - 1, y0 + 1), fy = v - y0;
+    for (let x = 0; x < fullWidth; x++) {
+      const u = Math.min(width - 1, Math.max(0, (x + 0.5) * kx - 0.5));
+      const x0 = Math.floor(u), x1 = Math.min(width - 1, x0 + 1), fx = u - x0;
+      const top = data[y0 * width + x0] * (1 - fx) + data[y0 * width + x1] * fx;
+      const bottom = data[y1 * width + x0] * (1 - fx) + data[y1 * width + x1] * fx;
+      out[y * fullWidth + x] = top * (1 - fy) + bottom * fy >= 0.5 ? 1 : 0;
+    }
+  }
+  return { width: fullWidth, height: fullHeight, data: out };
 }

@@ -55,7 +55,7 @@ export function pressing(ctx: ToolContext, handle: number, start: ImagePoint): T
       else if (pre) {
         follow(c, p);
         c.setDraft(null);
-        c.commit({ type: 'arap', shape: Float64Array.from(shape!) });
+        c.commit({ type: 'arap', shape: Float64Array.from(shape!), handle });
       }
       return arapIdle;
     },
