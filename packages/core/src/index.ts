@@ -32,6 +32,7 @@ export { checkAxis } from './check/checkAxis.ts';
 export { checkHoleContour } from './check/checkHoleContour.ts';
 export { checkSkeleton } from './check/checkSkeleton.ts';
 export { signedArea } from './math/polygonArea.ts';
+export { pointsBounds } from './math/pointsBounds.ts';
 export { buildSparseSymmetric } from './solve/buildSparseSymmetric.ts';
 export { orderMinimumDegree } from './solve/orderMinimumDegree.ts';
 export { factorLDLT } from './solve/factorLDLT.ts';

@@ -4,6 +4,7 @@ import { buildPuppet, type Puppet, type PuppetOptions } from '../animate/buildPu
 import { foldedTriangles } from './foldedTriangles.ts';
 import { posedFrames, type PosedFrames } from './posedFrames.ts';
 import { skinLag } from './skinLag.ts';
+import { pointsBounds } from '../math/pointsBounds.ts';
 
 /** Largest lag of a limb end behind its bone (`skinLag`) kept with smooth skinning, as a fraction of the character's size. */
 const maxLagFraction = 0.03;
@@ -44,7 +45,8 @@ export function chooseDeformation(rig: { readonly mesh: TriMesh; readonly skelet
       for (const v of frames.vertices) folds += foldedTriangles(smooth.mesh, v);
       if (options.deformation === 'smooth') return { puppet: smooth, frames, smoothFolds: folds };
       const lag = folds === 0 ? skinLag(smooth, animation) : 0;
-      const tolerance = maxLagFraction * characterSize(rig.mesh.vertices);
+      const [minX, minY, maxX, maxY] = pointsBounds(rig.mesh.vertices);
+      const tolerance = maxLagFraction * Math.max(maxX - minX, maxY - minY);
       if (folds === 0 && lag <= tolerance) return { puppet: smooth, frames, smoothFolds: folds };
       const rigid = buildPuppet(rig, { ...options, deformation: 'rigid' });
       const reason = folds > 0
@@ -56,16 +58,4 @@ export function chooseDeformation(rig: { readonly mesh: TriMesh; readonly skelet
   }
   const rigid = buildPuppet(rig, options);
   return { puppet: rigid, frames: posedFrames(rigid, animation), smoothFolds: 0, reason: 'rigid deformation asked for' };
-}
-
-/** The larger side of the box of `[x0, y0, ...]`, in pixels. */
-function characterSize(vertices: Float64Array): number {
-  let [minX, minY, maxX, maxY] = [Infinity, Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < vertices.length; i += 2) {
-    minX = Math.min(minX, vertices[i]);
-    maxX = Math.max(maxX, vertices[i]);
-    minY = Math.min(minY, vertices[i + 1]);
-    maxY = Math.max(maxY, vertices[i + 1]);
-  }
-  return Math.max(maxX - minX, maxY - minY);
 }

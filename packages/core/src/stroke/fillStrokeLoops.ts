@@ -1,4 +1,5 @@
 import type { Mask } from '../types.ts';
+import { pointsBounds } from '../math/pointsBounds.ts';
 
 /** A stroke rasterized onto a grid: the mask and how its pixel centres map back to stroke coordinates. */
 export interface StrokeRaster {
@@ -24,13 +25,7 @@ export interface StrokeRaster {
  */
 export function fillStrokeLoops(points: Float64Array, cell: number): StrokeRaster {
   const n = points.length >> 1;
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-  for (let i = 0; i < n; i++) {
-    minX = Math.min(minX, points[2 * i]);
-    maxX = Math.max(maxX, points[2 * i]);
-    minY = Math.min(minY, points[2 * i + 1]);
-    maxY = Math.max(maxY, points[2 * i + 1]);
-  }
+  const [minX, minY, maxX, maxY] = pointsBounds(points);
   const w = Math.floor((maxX - minX) / cell) + 3;
   const h = Math.floor((maxY - minY) / cell) + 3;
   const line = new Uint8Array(w * h);

@@ -9,6 +9,7 @@ import { refineUntilSimple } from '../polygon/refineUntilSimple.ts';
 import { resampleEvenly } from '../polygon/resampleEvenly.ts';
 import { separateRepeatedPoints } from '../polygon/separateRepeatedPoints.ts';
 import { fillStrokeLoops } from './fillStrokeLoops.ts';
+import { pointsBounds } from '../math/pointsBounds.ts';
 
 /** Options of `strokeToContour`. */
 export interface StrokeOptions {
@@ -113,13 +114,7 @@ function resampleSimple(source: Float64Array, kept: Uint32Array, spacing: number
 
 /** The outer boundary of the union of the stroke's loops, traced on a fine raster, then resampled. */
 function outerBoundaryOfLoops(points: Float64Array, spacing: number): Float64Array {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-  for (let i = 0; i < points.length; i += 2) {
-    minX = Math.min(minX, points[i]);
-    maxX = Math.max(maxX, points[i]);
-    minY = Math.min(minY, points[i + 1]);
-    maxY = Math.max(maxY, points[i + 1]);
-  }
+  const [minX, minY, maxX, maxY] = pointsBounds(points);
   const size = Math.max(maxX - minX, maxY - minY);
   const raster = fillStrokeLoops(points, Math.max(size / 512, spacing / 8));
   const traced = traceContours(raster.mask).outer.points;
