@@ -24,13 +24,7 @@ const median = (values: number[]): number => {
 const round = (x: number): number => Math.round(x * 1000) / 1000;
 
 function nearestVertex(mesh: TriMesh, x: number, y: number): number {
-  let best = 0;
-  let bestDistance = Infinity;
-  for (let v = 0; v < mesh.vertices.length / 2; v++) {
-    const d = (mesh.vertices[2 * v] - x) ** 2 + (mesh.vertices[2 * v + 1] - y) ** 2;
-    if (d < bestDistance) (bestDistance = d), (best = v);
-  }
-  return best;
+  return nearestOf(mesh.vertices, x, y);
 }
 
 /** The targets of frame f: every pin at rest except pin 1 (an arm tip), swung along an arc. */
@@ -91,6 +85,7 @@ const iglScript = String.raw`
 import json, sys, time
 import numpy as np
 import igl
+import { nearestVertex as nearestOf } from '../src/math/nearestVertex.ts';
 d = json.load(open(sys.argv[1]))
 V = np.array(d['V'], dtype=np.float64).reshape(-1, 2)
 F = np.array(d['F'], dtype=np.int64).reshape(-1, 3)

@@ -13,6 +13,8 @@ export { buildSkeleton, type SkeletonOptions } from './skeleton/buildSkeleton.ts
 export { pickPart } from './pick/pickPart.ts';
 export { partRegion } from './pick/partRegion.ts';
 export { locateTriangle } from './pick/locateTriangle.ts';
+export { triangleContains } from './pick/triangleContains.ts';
+export { nearestVertex } from './math/nearestVertex.ts';
 export { findLoopCuts } from './pick/findLoopCuts.ts';
 export { applySkeletonEdits, type EditableRig, type SkippedEdit, type SkeletonEditResult } from './edit/applySkeletonEdits.ts';
 export { skeletonEditsSchema, skeletonEditSchema, type SkeletonEdit, type SkeletonEditType } from './edit/skeletonEditsSchema.ts';

@@ -3,6 +3,7 @@ import type { Animation } from '../animate/Animation.ts';
 import type { Puppet } from '../animate/buildPuppet.ts';
 import { frameTimes } from '../animate/frameTimes.ts';
 import { poseAnimation } from '../animate/poseAnimation.ts';
+import { nearestVertex } from '../math/nearestVertex.ts';
 
 /**
  * How far a smooth puppet's limb ends lag behind their bones over an animation: for each end joint (a hand, a
@@ -44,15 +45,4 @@ export function skinLag(puppet: Puppet, animation: Animation): number {
     }
   }
   return lag;
-}
-
-/** The vertex of `[x0, y0, ...]` nearest (x, y). */
-function nearestVertex(vertices: Float64Array, x: number, y: number): number {
-  let best = 0;
-  let bestDistance = Infinity;
-  for (let v = 0; v < vertices.length >> 1; v++) {
-    const d = (vertices[2 * v] - x) ** 2 + (vertices[2 * v + 1] - y) ** 2;
-    if (d < bestDistance) [best, bestDistance] = [v, d];
-  }
-  return best;
 }

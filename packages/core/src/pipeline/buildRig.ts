@@ -8,6 +8,7 @@ import { rigPiece } from './rigPiece.ts';
 import { splitPieces } from './splitPieces.ts';
 import type { PieceAttachment } from './attachPiece.ts';
 import { findInnerLines } from '../cuts/findInnerLines.ts';
+import { lapTime, now } from './lapTime.ts';
 
 /** Options for the whole pipeline, merged over complete defaults. */
 export interface RigOptions {
@@ -127,7 +128,7 @@ export function buildRig(picture: Picture, options: RigOptions = {}, timings?: R
   let t = now();
   const maskOptions: MaskOptions = options.pieces ? { ...options.mask, keepPieces: true, minPieceArea: options.minPieceArea ?? options.mask?.minPieceArea } : (options.mask ?? {});
   const { mask, method } = computeMask(picture, maskOptions);
-  t = lap(timings, 'mask', t);
+  t = lapTime(timings, 'mask', t);
   const cutOptions = withInnerLines(picture, mask, method, options);
   if (!options.pieces) {
     const main = rigPiece(traceContours(mask), cutOptions, timings, t);
@@ -171,14 +172,4 @@ function withInnerLines(picture: Picture, mask: Mask, method: MaskMethod, option
   if (inner.lines.length === 0) return options;
   const cutSnap = Math.max(options.cutSnap ?? 0, inner.gap + 4);
   return { ...options, cuts: [...(options.cuts ?? []), ...inner.lines], cutSnap };
-}
-
-function now(): number {
-  return globalThis.performance.now();
-}
-
-function lap(timings: RigTimings | undefined, stage: keyof RigTimings, start: number): number {
-  const end = now();
-  if (timings) timings[stage] = end - start;
-  return end;
 }

@@ -9,6 +9,7 @@ import { findLoopCuts } from '../pick/findLoopCuts.ts';
 import { signedArea } from '../math/polygonArea.ts';
 import { isHoneError } from '../errors.ts';
 import { placeCuts } from '../cuts/placeCuts.ts';
+import { lapTime, now } from './lapTime.ts';
 
 /** Default smallest hole honoured, in square pixels: a one-pixel hole (area 2 on pixel centres) is noise. */
 export const defaultMinHoleArea = 3;
@@ -41,16 +42,16 @@ export function rigPiece(contours: ContourSet, options: RigOptions, timings?: Ri
   const polygon = placed.polygon;
   const traced = options.holes === false ? [] : candidateHoles(polygon, contours.holes, detail, options.minHoleArea ?? defaultMinHoleArea);
   const candidates = placed.holes.length ? [...traced, ...placed.holes] : traced;
-  t = lap(timings, 'contour', t);
+  t = lapTime(timings, 'contour', t);
   const { holes, triangulated } = triangulateHoles(polygon, candidates);
   const mesh = classifyTriangles(triangulated);
-  t = lap(timings, 'triangulate', t);
+  t = lapTime(timings, 'triangulate', t);
   const axis = extractChordalAxis(mesh);
-  t = lap(timings, 'axis', t);
+  t = lapTime(timings, 'axis', t);
   const skeleton = buildSkeleton(axis, mesh, options.skeleton);
   const near = holes.length > 0 && options.loopCuts ? pointsInside(options.loopCuts, polygon.points) : null;
   const loopCuts = near && near.length > 0 ? findLoopCuts(mesh, near) : new Uint32Array(0);
-  lap(timings, 'skeleton', t);
+  lapTime(timings, 'skeleton', t);
   // The cuts used: every notch, and the floating slits whose thin hole the CDT honoured.
   const cuts = placed.cuts.filter((cut) => !placed.holeCuts.includes(cut) || holes.includes(placed.holes[placed.holeCuts.indexOf(cut)]));
   return { contours, polygon, holes, mesh, axis, skeleton, loopCuts, cuts, area: ringArea(polygon) - holes.reduce((sum, h) => sum + ringArea(h), 0) };
@@ -117,14 +118,4 @@ function pointsInside(points: Float64Array, polygon: Float64Array): Float64Array
 
 function ringArea(contour: Contour): number {
   return Math.abs(signedArea(contour.points));
-}
-
-function now(): number {
-  return globalThis.performance.now();
-}
-
-function lap(timings: RigTimings | undefined, stage: keyof RigTimings, start: number): number {
-  const end = now();
-  if (timings) timings[stage] = end - start;
-  return end;
 }

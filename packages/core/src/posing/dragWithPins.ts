@@ -2,6 +2,7 @@ import type { TriMesh } from '../types.ts';
 import { precomputeArap } from '../arap/precomputeArap.ts';
 import { solveArap } from '../arap/solveArap.ts';
 import { HoneError } from '../errors.ts';
+import { nearestVertex } from '../math/nearestVertex.ts';
 
 /**
  * ARAP manipulation (Igarashi et al. 2005) on a mesh: vertices nearest the pins stay; the vertex nearest
@@ -29,17 +30,4 @@ export function dragWithPins(mesh: TriMesh, pins: Float64Array, x: number, y: nu
   targets[2 * handles.length - 1] = targetY;
   const vertices = solveArap(precomputeArap(mesh, Int32Array.from(handles)), targets);
   return { vertices, handles: Int32Array.from(handles) };
-}
-
-function nearestVertex(vertices: Float64Array, x: number, y: number): number {
-  let best = 0;
-  let bestDistance = Infinity;
-  for (let v = 0; v < vertices.length / 2; v++) {
-    const d = (vertices[2 * v] - x) ** 2 + (vertices[2 * v + 1] - y) ** 2;
-    if (d < bestDistance) {
-      bestDistance = d;
-      best = v;
-    }
-  }
-  return best;
 }

@@ -1,6 +1,7 @@
 import type { ChordalAxis, Skeleton, TriMesh } from '../types.ts';
 import { JointKind } from '../types.ts';
 import { HoneError } from '../errors.ts';
+import { triangleContains } from '../pick/triangleContains.ts';
 
 /** How far towards the shape's extremes along its principal axis a blob's two end joints go. */
 const blobReach = 0.75;
@@ -70,15 +71,6 @@ function principalDirection(points: Float64Array, cx: number, cy: number): [numb
 
 /** A triangle holding (x, y), by a linear scan (blobs are small), or `fallback`. */
 function locate(mesh: TriMesh, x: number, y: number, fallback: number): number {
-  const { vertices: v, triangles } = mesh;
-  for (let t = 0; t < triangles.length / 3; t++) {
-    const a = 2 * triangles[3 * t];
-    const b = 2 * triangles[3 * t + 1];
-    const c = 2 * triangles[3 * t + 2];
-    const d1 = (v[b] - v[a]) * (y - v[a + 1]) - (v[b + 1] - v[a + 1]) * (x - v[a]);
-    const d2 = (v[c] - v[b]) * (y - v[b + 1]) - (v[c + 1] - v[b + 1]) * (x - v[b]);
-    const d3 = (v[a] - v[c]) * (y - v[c + 1]) - (v[a + 1] - v[c + 1]) * (x - v[c]);
-    if ((d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0)) return t;
-  }
+  for (let t = 0; t < mesh.triangles.length / 3; t++) if (triangleContains(mesh.vertices, mesh.triangles, t, x, y)) return t;
   return fallback;
 }

@@ -2,6 +2,7 @@ import type { ChordalAxis, TriMesh } from '../types.ts';
 import { findLimbTip, type LimbTip } from './findLimbTip.ts';
 import type { FloodScratch } from './floodTriangles.ts';
 import { placeBranchJoint } from './placeBranchJoint.ts';
+import { triangleContains } from '../pick/triangleContains.ts';
 
 /**
  * Weight of a disc's size over its reach in the cap score `c·d + (1 + capWeight)·r`: a bump on a round cap of
@@ -224,21 +225,9 @@ function holding(mesh: TriMesh, region: Int32Array, count: number, x: number, y:
   const all = mesh.triangles.length / 3;
   for (let i = 0; i < count + all; i++) {
     const t = i < count ? region[i] : i - count;
-    if (contains(mesh, t, x, y)) return t;
+    if (triangleContains(mesh.vertices, mesh.triangles, t, x, y)) return t;
   }
   return -1;
-}
-
-/** Whether triangle t holds (x, y), its edges included (the three edge cross products agree in sign). */
-function contains(mesh: TriMesh, t: number, x: number, y: number): boolean {
-  const { vertices: v, triangles } = mesh;
-  const a = 2 * triangles[3 * t];
-  const b = 2 * triangles[3 * t + 1];
-  const c = 2 * triangles[3 * t + 2];
-  const d1 = (v[b] - v[a]) * (y - v[a + 1]) - (v[b + 1] - v[a + 1]) * (x - v[a]);
-  const d2 = (v[c] - v[b]) * (y - v[b + 1]) - (v[c + 1] - v[b + 1]) * (x - v[b]);
-  const d3 = (v[a] - v[c]) * (y - v[c + 1]) - (v[a + 1] - v[c + 1]) * (x - v[c]);
-  return (d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0);
 }
 
 /** Distance from (x, y) to the nearest outline vertex: the radius of the largest disc centred there (up to sampling). */

@@ -1,6 +1,5 @@
 import type { Skeleton, TriMesh } from '../types.ts';
-import { partRegion } from '../pick/partRegion.ts';
-import { locateTriangle } from '../pick/locateTriangle.ts';
+import { jointRegion } from '../pick/jointRegion.ts';
 import type { BoneHierarchy } from '../hierarchy/buildBoneHierarchy.ts';
 
 /**
@@ -18,30 +17,13 @@ import type { BoneHierarchy } from '../hierarchy/buildBoneHierarchy.ts';
  */
 export function labelBoneRegions(cdt: TriMesh, skeleton: Skeleton, hierarchy: BoneHierarchy): Int32Array {
   const labels = new Int32Array(cdt.triangles.length / 3).fill(-1);
-  const { joints } = skeleton;
   for (let i = 0; i < hierarchy.order.length; i++) {
     const k = hierarchy.order[i];
-    const head = hierarchy.boneHead[k];
-    const tail = hierarchy.boneTail[k];
-    const region = partRegion(
-      cdt,
-      jointTriangle(cdt, skeleton, head),
-      jointTriangle(cdt, skeleton, tail),
-      joints[2 * head],
-      joints[2 * head + 1],
-      joints[2 * tail],
-      joints[2 * tail + 1],
-    );
+    const region = jointRegion(skeleton, cdt, hierarchy.boneHead[k], hierarchy.boneTail[k]);
     // Only the parent's own triangles can pass to the child: a joint triangle on the wrong side (which
     // makes a region reach back into the body) then cannot take the body away from its bone.
     const parent = hierarchy.boneParent[k];
     for (let r = 0; r < region.length; r++) if (labels[region[r]] === parent) labels[region[r]] = k;
   }
   return labels;
-}
-
-function jointTriangle(cdt: TriMesh, skeleton: Skeleton, j: number): number {
-  const t = skeleton.jointTriangles[j];
-  if (t >= 0 && t < cdt.triangles.length / 3) return t;
-  return locateTriangle(cdt.vertices, cdt.triangles, skeleton.joints[2 * j], skeleton.joints[2 * j + 1]);
 }

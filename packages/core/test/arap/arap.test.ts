@@ -7,18 +7,13 @@ import { buildRig } from '../../src/pipeline/buildRig.ts';
 import type { TriMesh } from '../../src/types.ts';
 import { drawingPath, loadPicture } from '../helpers/loadPicture.ts';
 import { barMesh, signedAreas, starMesh } from './meshes.ts';
+import { nearestVertex as nearestOf } from '../../src/math/nearestVertex.ts';
 
 const star = starMesh(1500);
 
 /** The vertex nearest to (x, y): how a caller snaps a handle inside a triangle. */
 function nearestVertex(mesh: TriMesh, x: number, y: number): number {
-  let best = 0;
-  let bestDistance = Infinity;
-  for (let v = 0; v < mesh.vertices.length / 2; v++) {
-    const d = (mesh.vertices[2 * v] - x) ** 2 + (mesh.vertices[2 * v + 1] - y) ** 2;
-    if (d < bestDistance) (bestDistance = d), (best = v);
-  }
-  return best;
+  return nearestOf(mesh.vertices, x, y);
 }
 
 const starPins = Int32Array.from([[500, 500], [930, 500], [640, 920], [150, 750]].map(([x, y]) => nearestVertex(star, x, y)));

@@ -110,9 +110,9 @@ function drawTriangles(g: CanvasRenderingContext2D, rig: RigData, v: Float64Arra
   g.stroke();
 }
 
-function drawContour(g: CanvasRenderingContext2D, rig: RigData, v: Float64Array, px: number): void {
+/** Adds the CDT's boundary edges (those with no neighbour), at positions `v` `[x0, y0, ...]`, to the current path. */
+function traceBoundary(g: CanvasRenderingContext2D, rig: RigData, v: Float64Array): void {
   const { triangles, neighbors } = rig.mesh;
-  g.beginPath();
   for (let e = 0; e < triangles.length; e++) {
     if (neighbors[e] !== -1) continue;
     const a = triangles[e];
@@ -120,6 +120,11 @@ function drawContour(g: CanvasRenderingContext2D, rig: RigData, v: Float64Array,
     g.moveTo(v[2 * a], v[2 * a + 1]);
     g.lineTo(v[2 * b], v[2 * b + 1]);
   }
+}
+
+function drawContour(g: CanvasRenderingContext2D, rig: RigData, v: Float64Array, px: number): void {
+  g.beginPath();
+  traceBoundary(g, rig, v);
   g.strokeStyle = palette.contour;
   g.lineWidth = 2 * px;
   g.stroke();
@@ -251,16 +256,8 @@ function drawStroke(g: CanvasRenderingContext2D, s: readonly number[], px: numbe
 export function drawGhost(g: CanvasRenderingContext2D, view: View, dpr: number, rig: RigData, points: PosedPoints, colour: string): void {
   g.setTransform(dpr * view.scale, 0, 0, dpr * view.scale, dpr * view.ox, dpr * view.oy);
   const px = 1 / view.scale;
-  const { triangles, neighbors } = rig.mesh;
-  const v = points.vertices;
   g.beginPath();
-  for (let e = 0; e < triangles.length; e++) {
-    if (neighbors[e] !== -1) continue;
-    const a = triangles[e];
-    const b = triangles[e - (e % 3) + ((e % 3) + 1) % 3];
-    g.moveTo(v[2 * a], v[2 * a + 1]);
-    g.lineTo(v[2 * b], v[2 * b + 1]);
-  }
+  traceBoundary(g, rig, points.vertices);
   const j = points.joints;
   const bones = rig.skeleton.bones;
   for (let k = 0; k < bones.length; k += 2) {

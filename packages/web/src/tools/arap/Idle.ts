@@ -1,5 +1,6 @@
 import type { ImagePoint, ToolContext, ToolState } from '../ToolState.ts';
 import { pressing } from './Dragging.ts';
+import { nearestVertex as nearestOf } from '../../../../core/src/math/nearestVertex.ts';
 
 /** ARAP tool, waiting: a click places or removes a pin; a press and drag pulls the nearest mesh vertex. */
 export const arapIdle: ToolState = {
@@ -17,14 +18,7 @@ export function nearestVertex(ctx: ToolContext, p: ImagePoint): number | null {
   const d = ctx.deformation();
   if (!shown || !d) return null;
   const v = shown.deformed;
-  let best = -1;
-  let bestDistance = Infinity;
-  for (let i = 0; i < v.length >> 1; i++) {
-    const distance = (v[2 * i] - p.x) ** 2 + (v[2 * i + 1] - p.y) ** 2;
-    if (distance < bestDistance) {
-      bestDistance = distance;
-      best = i;
-    }
-  }
+  const best = nearestOf(v, p.x, p.y);
+  const bestDistance = best >= 0 ? (v[2 * best] - p.x) ** 2 + (v[2 * best + 1] - p.y) ** 2 : Infinity;
   return best >= 0 && Math.sqrt(bestDistance) <= Math.max(ctx.grabRadius(), 1.5 * d.mesh.spacing) ? best : null;
 }
