@@ -16,6 +16,7 @@ import { orderMinimumDegree } from '../src/solve/orderMinimumDegree.ts';
 import { symbolicLDLT } from '../src/solve/symbolicLDLT.ts';
 import type { TriMesh } from '../src/types.ts';
 import { starMesh } from '../test/arap/meshes.ts';
+import { nearestVertex as nearestOf } from '../src/math/nearestVertex.ts';
 
 const median = (values: number[]): number => {
   const sorted = [...values].sort((a, b) => a - b);
@@ -85,7 +86,6 @@ const iglScript = String.raw`
 import json, sys, time
 import numpy as np
 import igl
-import { nearestVertex as nearestOf } from '../src/math/nearestVertex.ts';
 d = json.load(open(sys.argv[1]))
 V = np.array(d['V'], dtype=np.float64).reshape(-1, 2)
 F = np.array(d['F'], dtype=np.int64).reshape(-1, 3)
