@@ -118,7 +118,7 @@ describe('animation in the editor', () => {
     const bone = await turnLeftLimb(30);
     const a0 = (await hone('anglesDeg'))![bone];
     expect(Math.abs(a0)).toBeGreaterThan(10);
-    await page.keyboard.press('s'); // key at 0
+    await setKey(); // key at 0
     let anim = (await hone('animation'))!;
     expect(anim.rotations.find((r) => r.bone === bone)!.keys.map((k) => k.time)).toEqual([0]);
     expect(await hone('pose')).toEqual([]); // the edit became a key
@@ -127,7 +127,7 @@ describe('animation in the editor', () => {
     await turnLeftLimb(30);
     const a1 = (await hone('anglesDeg'))![bone];
     expect(Math.abs(a1 - a0)).toBeGreaterThan(15);
-    await page.keyboard.press('s');
+    await setKey();
     anim = (await hone('animation'))!;
     const track = anim.rotations.find((r) => r.bone === bone)!;
     expect(track.keys.length).toBe(2);
@@ -258,10 +258,10 @@ describe('animation in the editor', () => {
       return { x: joints[base].x + t * (Math.cos(a) * dx - Math.sin(a) * dy), y: joints[base].y + t * (Math.sin(a) * dx + Math.cos(a) * dy) };
     };
     await dragTo(joints[hand], around(-25, 0.8));
-    await page.keyboard.press('s');
+    await setKey();
     await page.evaluate(() => window.__hone.setTime(1));
     await dragTo((await skeletonNow()).joints[hand], around(25, 0.8));
-    await page.keyboard.press('s');
+    await setKey();
     const a = (await page.evaluate(() => window.__hone.animation))! as unknown as { ikTargets: { id: number; keys: { time: number; x: number; y: number }[] }[] };
     expect(a.ikTargets.map((t) => t.id)).toEqual([hand]);
     const [k0, k1] = a.ikTargets[0].keys;
@@ -294,11 +294,11 @@ describe('animation in the editor', () => {
     const handle = await page.evaluate((q) => (window.__hone as unknown as { nearestVertex(x: number, y: number): number }).nearestVertex(q.x, q.y), joints[hand]);
     const deformed = (ids: number[]) => page.evaluate((v) => (window.__hone as unknown as { deformed(ids: number[]): P[] }).deformed(v), ids);
     await dragTo(joints[hand], { x: joints[hand].x + 20, y: joints[hand].y - 30 });
-    await page.keyboard.press('s');
+    await setKey();
     await page.evaluate(() => window.__hone.setTime(1));
     const at1 = (await deformed([handle]))[0];
     await dragTo(at1, { x: at1.x + 30, y: at1.y - 30 });
-    await page.keyboard.press('s');
+    await setKey();
     const a = (await page.evaluate(() => window.__hone.animation))! as unknown as { pins: { id: number; anchor: [number, number]; keys: { time: number; x: number; y: number }[] }[] };
     expect(a.pins).toHaveLength(pins.length + 1);
     const dragged = a.pins.find((t) => Math.hypot(t.keys[1].x - t.keys[0].x, t.keys[1].y - t.keys[0].y) > 20)!;
@@ -394,4 +394,15 @@ async function arm() {
   const hand = hands[0].i;
   const elbow = h.jointParent[hand];
   return { hand, elbow, base: h.jointParent[elbow], joints: sk.joints };
+}
+
+/**
+ * Presses S (set key) and waits until the editor has taken it (one more undoable command): a key press travels
+ * the input queue while `page.evaluate` (setTime, reads) does not, so without the wait a following setTime can
+ * reach the page before the key does.
+ */
+async function setKey(): Promise<void> {
+  const before = await page.evaluate(() => window.__hone.undoCount);
+  await page.keyboard.press('s');
+  await page.waitForFunction((u) => window.__hone.undoCount > u, before);
 }
