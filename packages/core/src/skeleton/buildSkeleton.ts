@@ -16,11 +16,18 @@ import { chordOfVertex } from './chordOfVertex.ts';
 export interface SkeletonOptions {
   /**
    * Significance pruning, reach test: a terminal branch (end → nearest branch point B) is pruned when all its
-   * axis points and its limb tip lie within `minBranchRatio` × R of B, R being half the shape's local width at B.
-   * Larger prunes more. 0 turns the test off. Default 1.5: a twig must reach half a local radius beyond the
-   * body's disc at its branch point to count as a part.
+   * axis points and its limb tip lie within `minBranchRatio` × R of B, R being half the shape's local width at B,
+   * unless the protrusion test keeps it. Larger prunes more. 0 turns the test off. Default 1.5: a twig must reach
+   * half a local radius beyond the body's disc at its branch point to count as a part.
    */
   readonly minBranchRatio?: number;
+  /**
+   * Significance pruning, protrusion test (with a mesh): a terminal branch that the reach test would prune is
+   * kept when its limb tip or an axis point sticks out of the disc of B's junction triangle (its circumcircle, of
+   * radius r) by at least `minProtrusion` × r: a short limb on a wide body (`pruneBranches`). Default 0.35;
+   * Infinity turns it off (the reach test alone).
+   */
+  readonly minProtrusion?: number;
   /**
    * Significance pruning, area test: a terminal branch is pruned when the part of the shape beyond its branch
    * point's triangle holds less than this fraction of the shape's area. 0 turns the test off. Default 0.01.
@@ -52,6 +59,7 @@ export interface SkeletonOptions {
 
 /** The defaults of `SkeletonOptions`. */
 export const defaultSkeletonOptions: Required<SkeletonOptions> = {
+  minProtrusion: 0.35,
   minBranchRatio: 1.5,
   minAreaRatio: 0.01,
   extendEnds: false,

@@ -1,6 +1,7 @@
 import type { ChordalAxis, TriMesh } from '../types.ts';
 import type { AxisBranches, Branch } from './traceBranches.ts';
 import type { DualSubtreeAreas } from './dualSubtreeAreas.ts';
+import { circumcircle, type Circle } from './circumcircle.ts';
 import { areaBeyond } from './areaBeyond.ts';
 import { chordOfVertex } from './chordOfVertex.ts';
 import { findLimbTip, type FloodScratch } from './findLimbTip.ts';
@@ -11,6 +12,8 @@ export interface PruneSettings {
   readonly minBranchRatio: number;
   /** A terminal branch whose side of the shape holds less than this fraction of the shape's area is pruned. */
   readonly minAreaRatio: number;
+  /** With a mesh: a terminal branch reaching less than this many radii beyond its branch point's disc is pruned. */
+  readonly minProtrusion: number;
 }
 
 /** What the mesh tells pruning: subtree areas and flood scratch. Absent for an axis without a usable mesh. */
@@ -24,15 +27,24 @@ export interface PruneMesh {
  * Prunes insignificant terminal branches, least significant first, merging the two branches left at a branch
  * point that drops to degree 2; returns the node degree of every axis vertex afterwards (0 for path points).
  *
- * A terminal branch runs from a branch point B (degree >= 3) to an end E (degree 1). With R = half the local
- * width at B (`vertexWidths`) and T the limb's tip (`findLimbTip`: the axis stops short of the outline), it
- * is insignificant when either
- * - its reach, the largest distance from B to any of its axis points or to T, is below `minBranchRatio · R`:
- *   the whole branch stays within the shape's local disc at B dilated a little, so it is a bump of the outline,
- *   not a part; or
+ * A terminal branch runs from a branch point B (degree >= 3) to an end E (degree 1), T being the limb's tip
+ * (`findLimbTip`: the axis stops short of the outline). It is insignificant when
  * - the area beyond B's edge on the branch's side (its triangles, terminal region included) is below
- *   `minAreaRatio` of the shape's area: removing it changes the shape little.
- * Significance is the smaller of reach / (minBranchRatio · R) and areaFraction / minAreaRatio; below 1 prunes.
+ *   `minAreaRatio` of the shape's area: removing it changes the shape little (a finger, a jag of the outline); or
+ * - it neither reaches out from B nor sticks out of the body:
+ *   - reach: the largest distance from B to T or to any of its axis points is below `minBranchRatio · R`, R being
+ *     half the local width at B (`vertexWidths`): the branch stays within the shape's local disc at B dilated a
+ *     little, so it is a bump of the outline, not a part;
+ *   - protrusion: with D the disc of B's junction triangle (its circumcircle, Teddy's disc of the body where the
+ *     limbs meet; `junctionDisc`) of radius r, the farthest that T or any of its axis points lies beyond D is
+ *     below `minProtrusion · r`.
+ *   The reach test alone misses a short limb on a wide body (a bunny's stubby feet reach 0.8–1.0 of the bound,
+ *   and which of the two survives then turns on where the outline's samples fall), because R comes from the
+ *   junction triangle's edges, which move with the samples. The disc moves with the shape (its radius changes by
+ *   under 1 px when a sprite is scaled ×2): on the shared sprites such limbs stick out by 0.40 r or more, while
+ *   bumps and the corners of round bodies stick out by 0.29 r at most, at ×1 and ×2 alike.
+ * Significance is the smaller of the area score (areaFraction / minAreaRatio) and the larger of the reach score
+ * (reach / (minBranchRatio · R)) and the protrusion score (protrusion / (minProtrusion · r)); below 1 prunes.
  * Pruning never takes a branch point below degree 2, so a limb is never removed whole because of its own twigs:
  * of two twigs forking at a limb's tip the weaker goes, and the other then continues the limb.
  *
@@ -40,7 +52,7 @@ export interface PruneMesh {
  * @param traced The branches (mutated: pruned and merged ones get `alive = false`, merged ones are appended).
  * @param settings The thresholds.
  * @param meshInfo The mesh, its subtree areas and scratch; null disables tips and the area test.
- * @example const degree = pruneBranches(axis, traced, { minBranchRatio: 1.5, minAreaRatio: 0.01 }, meshInfo)
+ * @example const degree = pruneBranches(axis, traced, { minBranchRatio: 1.5, minAreaRatio: 0.01, minProtrusion: 0.35 }, meshInfo)
  */
 export function pruneBranches(
   axis: ChordalAxis,
@@ -65,10 +77,12 @@ export function pruneBranches(
     attach(last, id);
   });
   const candidates: { id: number; base: number; score: number }[] = [];
+  let segments: Float64Array | null = null;
+  const outline = () => (segments ??= outlineSegments(meshInfo!.mesh));
   const consider = (id: number) => {
     const oriented = terminalPath(branches[id], degree);
     if (!oriented) return;
-    const score = significance(axis, oriented, settings, meshInfo);
+    const score = significance(axis, oriented, settings, meshInfo, outline);
     if (score < 1) candidates.push({ id, base: oriented[0], score });
   };
   for (let id = 0; id < branches.length; id++) consider(id);
@@ -109,23 +123,52 @@ function terminalPath(branch: Branch, degree: Int32Array): number[] | null {
 }
 
 /** Significance of a terminal branch given base → end; below 1 means insignificant (see `pruneBranches`). */
-function significance(axis: ChordalAxis, path: readonly number[], settings: PruneSettings, meshInfo: PruneMesh | null): number {
+function significance(
+  axis: ChordalAxis,
+  path: readonly number[],
+  settings: PruneSettings,
+  meshInfo: PruneMesh | null,
+  outline: () => Float64Array,
+): number {
   const p = axis.vertices;
   const base = path[0];
   const bx = p[2 * base];
   const by = p[2 * base + 1];
   let reach = 0;
   for (const v of path) reach = Math.max(reach, len(p[2 * v] - bx, p[2 * v + 1] - by));
-  let areaScore = Infinity;
-  if (meshInfo) {
-    const tip = findLimbTip(axis, meshInfo.mesh, path, meshInfo.scratch);
-    if (tip) reach = Math.max(reach, len(tip.x - bx, tip.y - by));
-    const area = sideArea(axis, meshInfo, base, path[1]);
-    if (Number.isFinite(area) && meshInfo.areas.total > 0) areaScore = area / meshInfo.areas.total / settings.minAreaRatio;
-  }
   const radius = axis.vertexWidths[base] / 2;
   const reachScore = radius > 0 ? reach / (settings.minBranchRatio * radius) : Infinity;
-  return Math.min(reachScore, areaScore);
+  if (!meshInfo) return reachScore;
+  let areaScore = Infinity;
+  const area = sideArea(axis, meshInfo, base, path[1]);
+  if (Number.isFinite(area) && meshInfo.areas.total > 0) areaScore = area / meshInfo.areas.total / settings.minAreaRatio;
+  const tip = findLimbTip(axis, meshInfo.mesh, path, meshInfo.scratch);
+  if (tip) reach = Math.max(reach, len(tip.x - bx, tip.y - by));
+  const tipReachScore = radius > 0 ? reach / (settings.minBranchRatio * radius) : Infinity;
+  // A branch that the area test or the reach test alone keeps or prunes needs no disc (costly: a scan of the outline).
+  if (areaScore < 1 || tipReachScore >= 1) return Math.min(areaScore, tipReachScore);
+  const disc = junctionDisc(meshInfo.mesh, axis.vertexTriangles[base], outline);
+  if (!disc) return Math.min(areaScore, tipReachScore);
+  let protrusion = tip ? len(tip.x - disc.x, tip.y - disc.y) - disc.r : -Infinity;
+  for (const v of path) protrusion = Math.max(protrusion, len(p[2 * v] - disc.x, p[2 * v + 1] - disc.y) - disc.r);
+  const protrusionScore = protrusion / (settings.minProtrusion * disc.r);
+  return Math.min(areaScore, Math.max(tipReachScore, protrusionScore));
+}
+
+/**
+ * Teddy's disc of the body at a branch point: the circumcircle of its junction triangle, the empty circle through
+ * three outline points, so it depends on the shape, not on where the outline's samples fall (its radius changes by
+ * under 1 px when a sprite is scaled ×2, where the triangle's edge lengths change by several). Null when the
+ * triangle is degenerate or the circle is not inside the shape (its centre less than half its radius from the
+ * outline, `outline()` giving the boundary segments): no disc to measure against.
+ */
+function junctionDisc(mesh: TriMesh, triangle: number, outline: () => Float64Array): Circle | null {
+  if (triangle < 0) return null;
+  const circle = circumcircle(mesh, triangle);
+  if (!circle || !(circle.r > 0)) return null;
+  const clearance = signedClearance(outline(), circle.x, circle.y);
+  if (clearance < circle.r / 2) return null;
+  return { x: circle.x, y: circle.y, r: Math.min(circle.r, clearance) };
 }
 
 /** Area beyond the edge of the base's triangle that the branch leaves through (its first axis point's chord); NaN if unknown. */
@@ -154,6 +197,36 @@ function mergeAt(node: number, ids: readonly number[], branches: Branch[]): Bran
   first.alive = false;
   second.alive = false;
   return { path: into.concat(out.slice(1)), alive: true };
+}
+
+/** The outline's segments, 4 numbers each (x0, y0, x1, y1, image pixels): the mesh's edges without a neighbour. */
+function outlineSegments(mesh: TriMesh): Float64Array {
+  const { vertices: v, triangles, neighbors } = mesh;
+  const out: number[] = [];
+  for (let k = 0; k < triangles.length; k++) {
+    if (neighbors[k] !== -1) continue;
+    const a = triangles[k];
+    const b = triangles[k - (k % 3) + ((k + 1) % 3)];
+    out.push(v[2 * a], v[2 * a + 1], v[2 * b], v[2 * b + 1]);
+  }
+  return Float64Array.from(out);
+}
+
+/** Distance from (x, y) to the nearest segment, negative when the point is outside the region they bound (crossing parity). */
+function signedClearance(segments: Float64Array, x: number, y: number): number {
+  let nearest = Infinity;
+  let inside = false;
+  for (let i = 0; i < segments.length; i += 4) {
+    const ax = segments[i];
+    const ay = segments[i + 1];
+    const dx = segments[i + 2] - ax;
+    const dy = segments[i + 3] - ay;
+    const length2 = dx * dx + dy * dy;
+    const u = length2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * dx + (y - ay) * dy) / length2)) : 0;
+    nearest = Math.min(nearest, len(ax + u * dx - x, ay + u * dy - y));
+    if (ay > y !== ay + dy > y && x < ax + (dx * (y - ay)) / dy) inside = !inside;
+  }
+  return inside ? nearest : -nearest;
 }
 
 /** Length of (x, y); cheaper than Math.hypot in hot loops. */

@@ -63,9 +63,9 @@ const tightSprites = ['adventurer_jump', 'mouse_walk', 'player_stand', 'player_w
 const looseSprites: Record<string, readonly [number | null, number | null]> = {
   adventurer_cheer1: [2.5, tight], // 2.18
   bunny1_jump: [3, tight], // 2.56
-  // The body's end joint: the cap score (reach + 1.5 × radius) of the foot and of the body's centre nearly tie,
-  // and the ×2 outline tips it from the foot to the centre: 62.0 (skeleton/placeEndJoint.ts; 81.7 before).
-  bunny1_stand: [65, tight],
+  // Both stubby feet are limbs now (pruneBranches' protrusion test): 4 ends at ×1 and ×2, 3.85 px. Before, one
+  // foot was pruned and the body's end joint tipped from the other foot to the body's centre at ×2: 62.0 px.
+  bunny1_stand: [4, tight],
   flyMan_stand: [2.5, tight], // 2.04
   ladyBug_walk: [null, null], // an antenna's reach score 1.03 at ×1, 0.98 at ×2: pruned at ×2
 };
