@@ -11,6 +11,8 @@ import { blobSkeleton } from './blobSkeleton.ts';
 import { placeEndJoint } from './placeEndJoint.ts';
 import { placeBranchJoint } from './placeBranchJoint.ts';
 import { chordOfVertex } from './chordOfVertex.ts';
+import { outlineSegments } from '../math/outlineSegments.ts';
+import { splitBonesLeavingShape } from './splitBonesLeavingShape.ts';
 
 /** Options of skeleton building; every field is optional and falls back to `defaultSkeletonOptions`. */
 export interface SkeletonOptions {
@@ -43,8 +45,9 @@ export interface SkeletonOptions {
   /**
    * Add bend joints (kind `bend`) where a bone's axis bends strongly (elbows and knees become posable), and a
    * limb-root joint (kind `bend`) where each limb leaves the body (`findLimbRoot`: a shoulder, a hip, a neck),
-   * so that a limb turns there rather than about its branch point deep in the chest. Default true; false gives
-   * the paper's bones between ends and branch points only.
+   * so that a limb turns there rather than about its branch point deep in the chest, and a bend wherever a
+   * straight bone would run outside the outline (`splitBonesLeavingShape`). Default true; false gives the paper's
+   * bones between ends and branch points only.
    */
   readonly bendJoints?: boolean;
   /** Smallest turn of the smoothed axis, in degrees, for a bend joint. Default 40. */
@@ -75,11 +78,13 @@ export const defaultSkeletonOptions: Required<SkeletonOptions> = {
  * points (degree >= 3) are the joints, and each run of the axis between two of them becomes one straight bone.
  *
  * Beyond the paper: terminal branches that are not significant are pruned first, iteratively from the leaves
- * (`pruneBranches`: the reach and area tests of `SkeletonOptions`), a branch point left with two branches then
+ * (`pruneBranches`: the area, reach and protrusion tests of `SkeletonOptions`), a branch point left with two branches then
  * joins them into one; bones whose axis bends strongly are split by bend joints (`bendJoints`, `findBends`), and
  * a limb (a branch from a branch point to an end) whose branch point lies deep in the body gets a limb-root joint
  * (kind bend) where it leaves the branch point's disc (`findLimbRoot`), so that the paper's pick on the limb turns
  * it there: its pivot is the farther end of the limb's bone, now the root, not the branch point in the chest.
+ * A bone whose straight chord would run outside the outline is split where its axis lies farthest from it
+ * (`splitBonesLeavingShape`), so every bone lies inside the picture's shape.
  * The result is connected, and acyclic when the axis is (a polygon without holes). With holes the axis has a
  * cycle round each hole and so has the skeleton (a loop of bones; `pickPart` cuts it where it is thinnest): an
  * axis ring with nothing attached gets bend joints to break it into three bones, and two branches joining the
@@ -155,6 +160,8 @@ interface Draft {
   readonly paths: number[];
   readonly starts: number[];
   readonly nodeJoint: Map<number, number>;
+  /** Node placements computed before their joint was made (`placedNode`), by axis vertex. */
+  readonly placed: Map<number, NodePlacement>;
 }
 
 /** Turns the surviving branches into joints and bones. */
@@ -165,21 +172,29 @@ function assemble(
   settings: Required<SkeletonOptions>,
   meshInfo: PruneMesh | null,
 ): Skeleton {
-  const draft: Draft = { joints: [], kinds: [], triangles: [], bones: [], paths: [], starts: [0], nodeJoint: new Map() };
+  const draft: Draft = { joints: [], kinds: [], triangles: [], bones: [], paths: [], starts: [0], nodeJoint: new Map(), placed: new Map() };
   const bendSettings: BendSettings = settings.bendJoints ? settings : { ...settings, maxBendsPerBone: 0 };
   const pairs = new Map<string, number>();
   const pairOf = (path: readonly number[]) => `${Math.min(path[0], path[path.length - 1])},${Math.max(path[0], path[path.length - 1])}`;
   for (const branch of branches) pairs.set(pairOf(branch.path), (pairs.get(pairOf(branch.path)) ?? 0) + 1);
+  let outline: Float64Array | undefined;
+  const context: NodeContext = { axis, degree, settings, meshInfo };
   for (const branch of branches) {
     const { path } = branch;
     const splits = splitsOf(axis, path, bendSettings, (pairs.get(pairOf(path)) ?? 0) > 1);
     if (settings.bendJoints && meshInfo) addLimbRoot(axis, meshInfo.mesh, path, degree, splits, settings.bendSeparation);
-    let from = nodeJointOf(draft, axis, path, 0, degree, settings, meshInfo);
+    if (settings.bendJoints && meshInfo) {
+      const first = placedNode(draft, context, path, 0);
+      const last = placedNode(draft, context, path, path.length - 1);
+      outline ??= outlineSegments(meshInfo.mesh);
+      splitBonesLeavingShape(axis, path, splits, first, last, outline);
+    }
+    let from = nodeJointOf(draft, context, path, 0);
     let previous = 0;
     for (const split of [...splits, path.length - 1]) {
       const to =
         split === path.length - 1
-          ? nodeJointOf(draft, axis, path, split, degree, settings, meshInfo)
+          ? nodeJointOf(draft, context, path, split)
           : addJoint(draft, axis.vertices[2 * path[split]], axis.vertices[2 * path[split] + 1], JointKind.bend, axis.vertexTriangles[path[split]]);
       draft.bones.push(from, to);
       for (let i = previous; i <= split; i++) draft.paths.push(path[i]);
@@ -228,19 +243,52 @@ function addLimbRoot(axis: ChordalAxis, mesh: TriMesh, path: readonly number[], 
   else splits.push(last - root);
 }
 
+/** What placing a node's joint needs. */
+interface NodeContext {
+  readonly axis: ChordalAxis;
+  readonly degree: Int32Array;
+  readonly settings: Required<SkeletonOptions>;
+  readonly meshInfo: PruneMesh | null;
+}
+
 /** The joint of the node at `path[index]` (created on first use), placed as `buildSkeleton` says. */
-function nodeJointOf(
-  draft: Draft,
-  axis: ChordalAxis,
-  path: readonly number[],
-  index: number,
-  degree: Int32Array,
-  settings: Required<SkeletonOptions>,
-  meshInfo: PruneMesh | null,
-): number {
-  const vertex = path[index];
-  const known = draft.nodeJoint.get(vertex);
+function nodeJointOf(draft: Draft, context: NodeContext, path: readonly number[], index: number): number {
+  const known = draft.nodeJoint.get(path[index]);
   if (known !== undefined) return known;
+  const { x, y, kind, triangle } = placementOf(draft, context, path, index);
+  const joint = addJoint(draft, x, y, kind, triangle);
+  draft.nodeJoint.set(path[index], joint);
+  return joint;
+}
+
+/** Where the node at `path[index]` has its joint (already made, or as `nodeJointOf` will make it), image pixels. */
+function placedNode(draft: Draft, context: NodeContext, path: readonly number[], index: number): [number, number] {
+  const known = draft.nodeJoint.get(path[index]);
+  if (known !== undefined) return [draft.joints[2 * known], draft.joints[2 * known + 1]];
+  const { x, y } = placementOf(draft, context, path, index);
+  return [x, y];
+}
+
+/** `nodePlacement`, computed once per node. */
+function placementOf(draft: Draft, context: NodeContext, path: readonly number[], index: number): NodePlacement {
+  const cached = draft.placed.get(path[index]);
+  if (cached) return cached;
+  const placement = nodePlacement(context, path, index);
+  draft.placed.set(path[index], placement);
+  return placement;
+}
+
+/** A node's joint: position (image pixels), kind and a triangle holding it. */
+interface NodePlacement {
+  readonly x: number;
+  readonly y: number;
+  readonly kind: JointKind;
+  readonly triangle: number;
+}
+
+/** The joint of the node at `path[index]` (see `buildSkeleton`). */
+function nodePlacement({ axis, degree, settings, meshInfo }: NodeContext, path: readonly number[], index: number): NodePlacement {
+  const vertex = path[index];
   const nodeDegree = degree[vertex];
   let x = axis.vertices[2 * vertex];
   let y = axis.vertices[2 * vertex + 1];
@@ -263,9 +311,7 @@ function nodeJointOf(
       triangle = cap.triangle;
     }
   }
-  const joint = addJoint(draft, x, y, kind, triangle);
-  draft.nodeJoint.set(vertex, joint);
-  return joint;
+  return { x, y, kind, triangle };
 }
 
 function addJoint(draft: Draft, x: number, y: number, kind: JointKind, triangle: number): number {

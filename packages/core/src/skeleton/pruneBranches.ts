@@ -2,6 +2,7 @@ import type { ChordalAxis, TriMesh } from '../types.ts';
 import type { AxisBranches, Branch } from './traceBranches.ts';
 import type { DualSubtreeAreas } from './dualSubtreeAreas.ts';
 import { circumcircle, type Circle } from './circumcircle.ts';
+import { outlineSegments, signedClearance } from '../math/outlineSegments.ts';
 import { areaBeyond } from './areaBeyond.ts';
 import { chordOfVertex } from './chordOfVertex.ts';
 import { findLimbTip, type FloodScratch } from './findLimbTip.ts';
@@ -197,36 +198,6 @@ function mergeAt(node: number, ids: readonly number[], branches: Branch[]): Bran
   first.alive = false;
   second.alive = false;
   return { path: into.concat(out.slice(1)), alive: true };
-}
-
-/** The outline's segments, 4 numbers each (x0, y0, x1, y1, image pixels): the mesh's edges without a neighbour. */
-function outlineSegments(mesh: TriMesh): Float64Array {
-  const { vertices: v, triangles, neighbors } = mesh;
-  const out: number[] = [];
-  for (let k = 0; k < triangles.length; k++) {
-    if (neighbors[k] !== -1) continue;
-    const a = triangles[k];
-    const b = triangles[k - (k % 3) + ((k + 1) % 3)];
-    out.push(v[2 * a], v[2 * a + 1], v[2 * b], v[2 * b + 1]);
-  }
-  return Float64Array.from(out);
-}
-
-/** Distance from (x, y) to the nearest segment, negative when the point is outside the region they bound (crossing parity). */
-function signedClearance(segments: Float64Array, x: number, y: number): number {
-  let nearest = Infinity;
-  let inside = false;
-  for (let i = 0; i < segments.length; i += 4) {
-    const ax = segments[i];
-    const ay = segments[i + 1];
-    const dx = segments[i + 2] - ax;
-    const dy = segments[i + 3] - ay;
-    const length2 = dx * dx + dy * dy;
-    const u = length2 > 0 ? Math.min(1, Math.max(0, ((x - ax) * dx + (y - ay) * dy) / length2)) : 0;
-    nearest = Math.min(nearest, len(ax + u * dx - x, ay + u * dy - y));
-    if (ay > y !== ay + dy > y && x < ax + (dx * (y - ay)) / dy) inside = !inside;
-  }
-  return inside ? nearest : -nearest;
 }
 
 /** Length of (x, y); cheaper than Math.hypot in hot loops. */
