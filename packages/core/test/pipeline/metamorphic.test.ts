@@ -14,10 +14,15 @@
 //   side of a pruning threshold). Most of what is left is the skeleton's sensitivity to where the samples fall:
 //   resampling the ×1 outline itself with its samples shifted by a quarter or half an edge moves end joints as much
 //   (bunny1_stand 60 px, spikeMan_walk1 15 px, ladyBug_walk loses its antenna).
-// - drawings (photos on paper, ink masks): translate pads by mirroring the paper (`translate(…, 'mirror')`), but
-//   their ink touches the picture's border, and what lies beyond it is unknown: the padded mask differs near those
-//   contacts (char2's head on the top edge grows a bump: `null`). So each drawing is also run as its own silhouette
-//   (the ink mask as an alpha picture), where translate and rotate are exact like the sprites'.
+// - drawings (photos on paper, ink masks): translated twice, on a sheet of flat paper (the top-left pixel's colour)
+//   and on the paper mirrored across the edges (`translate(…, 'mirror')`). Their ink touches the picture's border,
+//   and what lies beyond it is unknown: the padded mask differs near those contacts (on flat paper the step from the
+//   margin to char1's darker paper reads as ink along the old right edge and, with the hand touching that edge,
+//   closes the background above it into the mask; on mirrored paper char1's hand parts into fingers and char2's head
+//   on the top edge grows a bump: `null`), and the adaptive threshold sees a different neighbourhood near the old
+//   edges, so the outline changes a little there and the resampling shifts along it. On flat paper char2–4 keep
+//   their counts (2.9–5.3 px). So each drawing is also run as its own silhouette (the ink mask as an alpha picture), where
+//   translate and rotate are exact like the sprites'.
 import { describe, expect, it } from 'vitest';
 import { buildRig, type Rig, type RigOptions } from '../../src/pipeline/buildRig.ts';
 import { checkSkeleton } from '../../src/check/checkSkeleton.ts';
@@ -69,14 +74,14 @@ const looseSprites: Record<string, readonly [number | null, number | null]> = {
   flyMan_stand: [2.5, tight], // 2.04
   ladyBug_walk: [null, null], // an antenna's reach score 1.03 at ×1, 0.98 at ×2: pruned at ×2
 };
-/** What the drawings meet (measured), ink masks, translate on mirrored paper. */
+/** What the drawings meet (measured), ink masks, translate on flat and on mirrored paper. */
 const drawings: Record<string, Bounds> = {
   // char1's right hand touches the right border: on mirrored paper 6 of its pixels in column 507 differ, and the
   // hand then parts into two fingers (6 ends, 4 branch points; 5 ends within 10.1 px while edges were capped at 8 px).
-  char1: { [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [4, 5.5] }, // ×2: 3.48, 4.88
-  char2: { [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [6, 3] }, // 5.71, 2.55
-  char3: { [shiftOnPaper.name]: [6.5, 2.5], [rotate90.name]: [turned, turned], [scale2.name]: [4, 3.5] }, // 5.93, 1.96; 3.33, 2.91
-  char4: { [shiftOnPaper.name]: [9, 1.5], [rotate90.name]: [turned, turned], [scale2.name]: [3.5, 1] }, // 8.70, 1.28; 3.15, 0.72
+  char1: { [shift.name]: [null, null], [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [4, 5.5] }, // ×2: 3.48, 4.88
+  char2: { [shift.name]: [5.5, 1.5], [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [6, 3] }, // 5.71, 2.55
+  char3: { [shift.name]: [3, 1.5], [shiftOnPaper.name]: [6.5, 2.5], [rotate90.name]: [turned, turned], [scale2.name]: [4, 3.5] }, // 5.93, 1.96; 3.33, 2.91
+  char4: { [shift.name]: [4.5, 2.5], [shiftOnPaper.name]: [9, 1.5], [rotate90.name]: [turned, turned], [scale2.name]: [3.5, 1] }, // 8.70, 1.28; 3.15, 0.72
 };
 /** What the drawings' silhouettes (their ink masks as alpha pictures) meet under scale ×2 (measured). */
 const silhouettesScaled: Record<string, readonly [number, number]> = {
@@ -158,7 +163,7 @@ describe('the skeleton moves with the picture', () => {
   for (const [name, bounds] of Object.entries(drawings)) {
     it(`drawing ${name}: measured bounds, ink masks`, async () => {
       const picture = await loadPicture(drawingPath(name, 'texture.png'));
-      for (const transform of [shiftOnPaper, rotate90, scale2]) {
+      for (const transform of [shift, shiftOnPaper, rotate90, scale2]) {
         expectMoves(name, picture, transform, bounds[transform.name]!, { mask: { method: 'ink' } });
       }
     });
