@@ -5,7 +5,8 @@ import { colourRuns } from './colourRuns.ts';
 import { estimateBorderColour } from './estimateBorderColour.ts';
 import { fillHoles } from './fillHoles.ts';
 import { hasTransparency } from './hasTransparency.ts';
-import { inkForeground } from './inkForeground.ts';
+import { darkestChannel, inkForeground } from './inkForeground.ts';
+import { findPaper } from './findPaper.ts';
 import { keepLargestPiece, type KeptPiece } from './keepLargestPiece.ts';
 import { labelComponents } from './labelComponents.ts';
 import { maskOfLargestPiece, type LargestPiece } from './maskOfLargestPiece.ts';
@@ -22,7 +23,8 @@ export interface MaskOptions {
    *   |ΔR| + |ΔG| + |ΔB| from the border's median colour above `paperSpread`);
    * - else `'background'` on the flat border colour, switching to `'ink'` when what differs from it
    *   is an outline drawing: thin lines (mean horizontal run under max(8, larger side / 40) px)
-   *   whose enclosed holes are larger than the lines themselves.
+   *   whose enclosed holes are larger than the lines themselves; or a sheet of paper (a page
+   *   photographed on a table: a piece covering a fifth of the picture and 60 % of its bounding box).
    */
   readonly method?: 'auto' | MaskMethod;
   /** `'ink'`: ink pieces smaller than this fraction of the largest ink piece are dropped before gaps are closed. Default 0.005. (Every method keeps only the largest piece in the end.) */
@@ -93,7 +95,7 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
     // One flat colour: a blank page, not a character filling the frame.
     throw new HoneError('NO_FOREGROUND', 'the picture is one flat colour: no character stands out from the background');
   }
-  if (method === 'auto' && isOutline(fg, width, height, kept)) {
+  if (method === 'auto' && (isOutline(fg, width, height, kept) || isSheet(picture, kept))) {
     return finish(picture, ink(picture, options), 'ink', options);
   }
   return check(picture, fg, kept.area, 'background', options);
@@ -150,6 +152,17 @@ function isOutline(fg: Uint8Array, width: number, height: number, kept: KeptPiec
   return holes > kept.area;
 }
 
+/**
+ * True when what stands out from a flat border is a sheet of paper with a drawing on it (a photo of a page on a
+ * table, `findPaper`): first a cheap look, a piece covering at least a fifth of the picture and 60 % of its box.
+ */
+function isSheet(picture: Picture, piece: LargestPiece): boolean {
+  const { width, height } = picture;
+  const [x0, y0, x1, y1] = piece.box;
+  if (piece.area < 0.2 * width * height || piece.area < 0.6 * (x1 - x0) * (y1 - y0)) return false;
+  return findPaper(picture, darkestChannel(picture)) !== null;
+}
+
 /** Keeps the largest piece of `fg` (or, with `keepPieces`, every piece but specks) and checks it. */
 function finish(picture: Picture, fg: Uint8Array, method: MaskMethod, options: MaskOptions): MaskResult {
   const { width, height } = picture;
@@ -171,7 +184,7 @@ function keepPieces(list: RunList, width: number, height: number, options: MaskO
     mask.fill(1, row + runs[4 * k + 1], row + runs[4 * k + 2]);
   }
   dropSpecks(mask, width, height, options.minPieceArea ?? 0.02);
-  return { mask, area: largest.area, runs: largest.runs };
+  return { mask, area: largest.area, runs: largest.runs, box: largest.box };
 }
 
 function largestArea(fg: Uint8Array, width: number, height: number): number {

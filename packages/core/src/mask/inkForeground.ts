@@ -2,6 +2,7 @@ import type { Picture } from '../types.ts';
 import { adaptiveThreshold } from './adaptiveThreshold.ts';
 import { dropSpecks } from './dropSpecks.ts';
 import { fillHoles } from './fillHoles.ts';
+import { findPaper } from './findPaper.ts';
 import { morphology } from './morphology.ts';
 
 /** Settings of the ink method (`computeMask` gives the defaults). */
@@ -19,8 +20,9 @@ export interface InkSettings {
 }
 
 /**
- * Foreground of a drawing on paper: ink by adaptive thresholding, specks dropped, gaps in the outline
- * closed, the drawing grown a little and the inside of its outline filled.
+ * Foreground of a drawing on paper: ink by adaptive thresholding (only on the sheet when the photo shows more
+ * than the paper, `findPaper`), specks dropped, gaps in the outline closed, the drawing grown a little and the
+ * inside of its outline filled.
  *
  * The grey level is the darkest of R, G and B, so coloured fills (yellow crayon: low blue) count as
  * ink as well as pencil and marker; transparent pixels read as white paper. The closing and the
@@ -32,6 +34,30 @@ export interface InkSettings {
 export function inkForeground(picture: Picture, settings: InkSettings): Uint8Array {
   const { width, height } = picture;
   const grey = darkestChannel(picture);
+  // A photo that shows the table round the page (`findPaper`): the drawing is found on the page alone, cropped to
+  // it and with blank paper beyond its edge, as if the photo were of the page (else the step to the backdrop reads
+  // as a line of ink along the page's edge, and a drawing touching that edge is not closed by the picture's).
+  const paper = findPaper(picture, grey);
+  if (!paper) return inkOnGrey(grey, width, height, settings);
+  const { sheet, page } = paper;
+  let [x0, x1, y0, y1] = [width, 0, height, 0];
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      if (!sheet[y * width + x]) continue;
+      [x0, x1, y0, y1] = [Math.min(x0, x), Math.max(x1, x + 1), Math.min(y0, y), Math.max(y1, y + 1)];
+    }
+  }
+  const [w, h] = [x1 - x0, y1 - y0];
+  const crop = new Uint8Array(w * h);
+  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) crop[y * w + x] = sheet[(y + y0) * width + x + x0] ? grey[(y + y0) * width + x + x0] : page;
+  const found = inkOnGrey(crop, w, h, settings);
+  const out = new Uint8Array(width * height);
+  for (let y = 0; y < h; y++) out.set(found.subarray(y * w, (y + 1) * w), (y + y0) * width + x0);
+  return out;
+}
+
+/** `inkForeground` on grey levels (0 = black), `width * height`, row-major. */
+function inkOnGrey(grey: Uint8Array, width: number, height: number, settings: InkSettings): Uint8Array {
   const radius = settings.window * Math.max(width, height);
   const { ink } = adaptiveThreshold(grey, width, height, { radius, contrast: settings.contrast });
   dropSpecks(ink, width, height, settings.speckFraction);
@@ -47,8 +73,13 @@ export function inkForeground(picture: Picture, settings: InkSettings): Uint8Arr
   return fillHoles(grown, width, height);
 }
 
-/** min(R, G, B) composited over white: 0 = black … 255 = white or transparent. */
-function darkestChannel(picture: Picture): Uint8Array {
+/**
+ * min(R, G, B) composited over white: 0 = black … 255 = white or transparent.
+ * @param picture RGBA, image pixels.
+ * @returns `width * height` grey levels, row-major.
+ * @example darkestChannel(photo)[0] // 231 on cream paper
+ */
+export function darkestChannel(picture: Picture): Uint8Array {
   const { data } = picture;
   const n = picture.width * picture.height;
   const grey = new Uint8Array(n);

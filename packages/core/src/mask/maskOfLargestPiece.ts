@@ -6,6 +6,8 @@ import type { KeptPiece } from './keepLargestPiece.ts';
 export interface LargestPiece extends KeptPiece {
   /** `width * height` bytes, row-major: 1 on the piece's pixels, else 0. */
   readonly mask: Uint8Array;
+  /** The piece's bounding box `[x0, y0, x1, y1]`, image pixels, ends exclusive (`[0, 0, 0, 0]` when empty). */
+  readonly box: readonly [number, number, number, number];
 }
 
 /**
@@ -17,16 +19,18 @@ export interface LargestPiece extends KeptPiece {
 export function maskOfLargestPiece(list: RunList, width: number, height: number): LargestPiece {
   const pieces = labelRuns(list, width, height, 8);
   const mask = new Uint8Array(width * height);
-  if (pieces.count === 0) return { mask, area: 0, runs: 0 };
+  if (pieces.count === 0) return { mask, area: 0, runs: 0, box: [0, 0, 0, 0] };
   let best = 0;
   for (let i = 1; i < pieces.count; i++) if (pieces.areas[i] > pieces.areas[best]) best = i;
   const { runs } = pieces;
   let kept = 0;
+  let [x0, y0, x1, y1] = [width, height, 0, 0];
   for (let k = 0; k < pieces.runCount; k++) {
     if (runs[4 * k + 3] !== best) continue;
     const row = runs[4 * k] * width;
     mask.fill(1, row + runs[4 * k + 1], row + runs[4 * k + 2]);
     kept++;
+    [x0, y0, x1, y1] = [Math.min(x0, runs[4 * k + 1]), Math.min(y0, runs[4 * k]), Math.max(x1, runs[4 * k + 2]), Math.max(y1, runs[4 * k] + 1)];
   }
-  return { mask, area: pieces.areas[best], runs: kept };
+  return { mask, area: pieces.areas[best], runs: kept, box: [x0, y0, x1, y1] };
 }
