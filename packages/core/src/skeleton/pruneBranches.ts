@@ -13,7 +13,7 @@ export interface PruneSettings {
   readonly minBranchRatio: number;
   /** A terminal branch whose side of the shape holds less than this fraction of the shape's area is pruned. */
   readonly minAreaRatio: number;
-  /** With a mesh: a terminal branch reaching less than this many radii beyond its branch point's disc is pruned. */
+  /** With a mesh: a terminal branch reaching this many radii beyond its branch point's disc is kept though the reach test would prune it. */
   readonly minProtrusion: number;
 }
 
