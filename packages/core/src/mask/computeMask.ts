@@ -1,6 +1,7 @@
 import type { Mask, MaskMethod, Picture } from '../types.ts';
 import { HoneError } from '../errors.ts';
 import { alphaRuns } from './alphaRuns.ts';
+import { checkerBackground } from './checkerBackground.ts';
 import { colourRuns } from './colourRuns.ts';
 import { estimateBorderColour } from './estimateBorderColour.ts';
 import { fillHoles } from './fillHoles.ts';
@@ -19,6 +20,8 @@ export interface MaskOptions {
    * How to tell the character from its background. `'auto'` (default) picks:
    * - `'alpha'` when some pixel is transparent (alpha ≤ 127); the inside of line art drawn on a
    *   transparent background (an outline, see below) is filled;
+   * - else `'background'` on a two-colour checkerboard behind the character (a sprite saved with its
+   *   editor's transparency pattern; `checkerBackground`): what is joined to the border in either colour;
    * - else `'ink'` when the border looks like photographed paper (its colours vary: median
    *   |ΔR| + |ΔG| + |ΔB| from the border's median colour above `paperSpread`);
    * - else `'background'` on the flat border colour, switching to `'ink'` when what differs from it
@@ -31,7 +34,7 @@ export interface MaskOptions {
   readonly speckFraction?: number;
   /** Smallest foreground accepted, in pixels; a smaller largest piece raises `NO_FOREGROUND`. Default 16. */
   readonly minArea?: number;
-  /** `'background'`: colour distance |ΔR| + |ΔG| + |ΔB| (0 … 765) above which a pixel is foreground. Default 48 (raised to 4 × the border's spread on noisy borders). */
+  /** `'background'`: colour distance |ΔR| + |ΔG| + |ΔB| (0 … 765) above which a pixel is foreground. Default 48 (raised to 4 × the border's spread on noisy borders; 30 against a checkerboard). */
   readonly tolerance?: number;
   /** `'auto'`: border spread (see `method`) above which the border is paper and the method `'ink'`. Default 6. */
   readonly paperSpread?: number;
@@ -79,6 +82,11 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
   const border = estimateBorderColour(picture);
   // A sprite's border is transparent: the quick check settles most alpha pictures at once.
   if (method === 'alpha' || (method === 'auto' && border.transparent > 0)) return fromAlpha(picture, options);
+  if (method === 'auto') {
+    // A checkerboard baked in behind a sprite: its two colours are the background.
+    const checker = checkerBackground(picture, options.tolerance ?? 30);
+    if (checker) return finish(picture, checker, 'background', options);
+  }
   const paper = method === 'auto' && border.spread > (options.paperSpread ?? 6);
   if (method === 'ink' || paper) {
     if (paper && hasTransparency(picture)) return fromAlpha(picture, options);

@@ -39,8 +39,11 @@ export function estimateBorderColour(picture: Picture): BorderColour {
   return { r, g, b, spread: histogramMedian(hd), transparent };
 }
 
-/** Calls `visit` once with the index of each pixel of the outermost ring. */
-function forEachBorderPixel(width: number, height: number, visit: (i: number) => void): void {
+/**
+ * Calls `visit` once with the index (row-major, `y * width + x`) of each pixel of the outermost ring.
+ * @example forEachBorderPixel(4, 3, (i) => ring.push(i)) // 10 pixels
+ */
+export function forEachBorderPixel(width: number, height: number, visit: (i: number) => void): void {
   for (let x = 0; x < width; x++) {
     visit(x);
     if (height > 1) visit((height - 1) * width + x);
