@@ -7,6 +7,8 @@ const BOTH = 0.6;
 const EACH = 0.2;
 /** Least share of the border's pixels at which the colour switches straight from one checker colour to the other. */
 const SWITCHES = 0.03;
+/** …and least count of such switches, at least 2 of them on each of 3 sides (a pattern all round, not a piece touching). */
+const MIN_SWITCHES = 8;
 /** Least |ΔR| + |ΔG| + |ΔB| between the two colours: paper's grain spans neighbouring levels, a checkerboard does not. */
 const APART = 60;
 
@@ -16,8 +18,8 @@ const APART = 60;
  *
  * The border's colours are counted in bins of 16 levels per channel; when the two commonest cover 60 % of it, each
  * at least a fifth, their mean colours lie at least 60 apart (|ΔR| + |ΔG| + |ΔB|) and the colour switches straight
- * from one to the other at 3 % of the border's pixels or more (a pattern, not a character touching a flat
- * background), the background is every
+ * from one to the other at 3 % of the border's pixels or more, at least 8 times and twice on each of 3 sides (a
+ * pattern all round, not a character touching a flat background), the background is every
  * pixel joined to the border (4-connected) within `tolerance` of either colour. Only what is joined to the border
  * is background, so the sprite's own white or grey parts (eyes, highlights) stay foreground.
  * @param picture RGBA, image pixels.
@@ -50,17 +52,21 @@ export function checkerBackground(picture: Picture, tolerance: number): Uint8Arr
   // touches a flat background does not.
   const binOf = (i: number) => ((data[4 * i] >> 4) << 8) | ((data[4 * i + 1] >> 4) << 4) | (data[4 * i + 2] >> 4);
   let switches = 0;
+  let patternedSides = 0;
   const runAlong = (start: number, step: number, count: number) => {
+    let side = 0;
     for (let k = 1; k < count; k++) {
       const [p, q] = [binOf(start + (k - 1) * step), binOf(start + k * step)];
-      if ((p === first && q === second) || (p === second && q === first)) switches++;
+      if ((p === first && q === second) || (p === second && q === first)) side++;
     }
+    switches += side;
+    if (side >= 2) patternedSides++;
   };
   runAlong(0, 1, width);
   runAlong((height - 1) * width, 1, width);
   runAlong(0, width, height);
   runAlong(width - 1, width, height);
-  if (switches < SWITCHES * total) return null;
+  if (switches < Math.max(MIN_SWITCHES, SWITCHES * total) || patternedSides < 3) return null;
   const near = new Uint8Array(width * height);
   for (let i = 0, j = 0; i < near.length; i++, j += 4) {
     const da = Math.abs(data[j] - a[0]) + Math.abs(data[j + 1] - a[1]) + Math.abs(data[j + 2] - a[2]);
