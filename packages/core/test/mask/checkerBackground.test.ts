@@ -80,9 +80,9 @@ describe('a checkerboard baked in behind a sprite', () => {
   });
 
   it('is not a piece touching the border in a second colour (property counterexample, seed -1310640913)', () => {
-    // A 16 × 16 black picture with a dark blue 6 × 5 box in its corner: two border colours 61 apart, a fifth each.
+    // A 16 × 16 black picture with a dark blue 7 × 6 box in its corner: two border colours 61 apart, a fifth blue.
     const data = new Uint8Array(4 * 16 * 16);
-    for (let i = 0; i < 256; i++) data.set((i % 16) < 6 && i < 16 * 5 ? [0, 0, 61, 255] : [0, 0, 0, 255], 4 * i);
+    for (let i = 0; i < 256; i++) data.set((i % 16) < 7 && i < 16 * 6 ? [0, 0, 61, 255] : [0, 0, 0, 255], 4 * i);
     const picture = { width: 16, height: 16, data };
     expect(checkerBackground(picture, 30)).toBeNull();
     expect(computeMask(picture).method).toBe('background');
