@@ -51,8 +51,9 @@ export function inkForeground(picture: Picture, settings: InkSettings): Uint8Arr
   const crop = new Uint8Array(w * h);
   for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) crop[y * w + x] = sheet[(y + y0) * width + x + x0] ? grey[(y + y0) * width + x + x0] : page;
   const found = inkOnGrey(crop, w, h, settings);
+  // Only what lies on the page: the fill can reach off a page turned in the photo, into its box's corners.
   const out = new Uint8Array(width * height);
-  for (let y = 0; y < h; y++) out.set(found.subarray(y * w, (y + 1) * w), (y + y0) * width + x0);
+  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) out[(y + y0) * width + x + x0] = found[y * w + x] & sheet[(y + y0) * width + x + x0];
   return out;
 }
 

@@ -3,7 +3,7 @@
 // the page: char1 on a brown table gave "the whole picture is foreground" (ink method) or a mask of the page
 // (auto, IoU 0.50; 0.24–0.33 on char2–4); a white margin did the same. `findPaper` finds the page first.
 // Measured now: brown table and white margin give the photo's own IoU (0.962–0.985); the page turned 7° on the
-// table 0.897 / 0.960 / 0.964 / 0.917 (a drawing touching the slanted page edge is not closed there).
+// table 0.967 / 0.960 / 0.965 / 0.952.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { computeMask } from '../../src/mask/computeMask.ts';
 import { findPaper } from '../../src/mask/findPaper.ts';
@@ -85,7 +85,7 @@ describe('a page photographed on a table', () => {
         for (const method of ['auto', 'ink'] as const) {
           const score = iou(computeMask(photo, { method }).mask.data, laid);
           figures.push(`${name} ${method} ${score.toFixed(3)}`);
-          expect(score, `${name} ${method}`).toBeGreaterThanOrEqual(plain.get(name)! - (degrees === 0 ? 0.04 : 0.1));
+          expect(score, `${name} ${method}`).toBeGreaterThanOrEqual(plain.get(name)! - 0.04);
         }
       }
       console.log(`${scene}: ${figures.join(', ')}`);
