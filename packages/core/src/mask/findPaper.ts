@@ -26,8 +26,9 @@ const EDGE_MARGIN = 2;
  * the paper itself. The sheet is the largest remaining piece with its holes filled, and is taken for a page only
  * when the backdrop covers at least 5 % of the picture, the sheet a fifth, the sheet fills at least 85 % of the
  * smallest box that holds it at any turn (a page is a quadrilateral, turned a little in the photo; a character,
- * what remains when the border is paper, rarely fills a box so), its commonest grey level is light (at least 100: paper, even in a dim photo) and it holds a drawing (`holdsDrawing`). It is
- * then eroded by 2 px (a drawing that reaches the page's edge loses those 2 px there).
+ * what remains when the border is paper, rarely fills a box so), its commonest grey level is light (at least
+ * 100: paper, even in a dim photo) and it holds a drawing (`holdsDrawing`). It is then eroded by 2 px (a drawing
+ * that reaches the page's edge loses those 2 px there).
  * @param picture The photo (RGBA, image pixels).
  * @param grey Its grey levels, `width * height`, 0 = black, row-major (the ink method's darkest channel).
  * @returns The sheet (`width * height` 0/1, row-major) and the page's grey level, or null.
