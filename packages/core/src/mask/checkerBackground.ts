@@ -7,7 +7,7 @@ const BOTH = 0.6;
 const EACH = 0.2;
 /** Least share of the border's pixels at which the colour switches straight from one checker colour to the other. */
 const SWITCHES = 0.03;
-/** …and least count of such switches, at least 2 of them on each of 3 sides (a pattern all round, not a piece touching). */
+/** …and least count of such switches, 2 of them on each of 3 sides at least (a pattern all round, not a piece touching). */
 const MIN_SWITCHES = 8;
 /** Least |ΔR| + |ΔG| + |ΔB| between the two colours: paper's grain spans neighbouring levels, a checkerboard does not. */
 const APART = 60;
@@ -77,7 +77,8 @@ export function checkerBackground(picture: Picture, tolerance: number): Uint8Arr
   const foreground = new Uint8Array(width * height).fill(1);
   for (let k = 0; k < pieces.runCount; k++) {
     const r = pieces.runs;
-    if (pieces.touchesBorder[r[4 * k + 3]]) foreground.fill(0, r[4 * k] * width + r[4 * k + 1], r[4 * k] * width + r[4 * k + 2]);
+    const row = r[4 * k] * width;
+    if (pieces.touchesBorder[r[4 * k + 3]]) foreground.fill(0, row + r[4 * k + 1], row + r[4 * k + 2]);
   }
   return foreground;
 }
