@@ -302,7 +302,10 @@ describe('computeSkinWeights + skinVertices on every shared character', () => {
       lines.push(`${c.name} ${own}/${c.hierarchy.boneHead.length}`);
     }
     console.log(`follow at 90°: ${half} of ${bones} bones' tip regions take >= half the turn, mean share ${((100 * shares) / bones).toFixed(1)} %, limb vertices within 1 px of their bone ${((100 * near) / total).toFixed(1)} %; limb ends (hand, foot, head) taking >= half the turn of a bone above them: ${endHalf} of ${ends} bones (${lines.join(', ')})`);
-    expect(bones).toBeGreaterThan(0);
+    // A floor at what is measured (41 of 130 bones, 49 ends): smooth skinning carries too few bones' tails yet
+    // (issue 4), and this keeps it from getting worse unseen.
+    expect(half).toBeGreaterThanOrEqual(Math.floor(0.3 * bones));
+    expect(endHalf).toBeGreaterThanOrEqual(Math.floor(0.35 * ends));
   });
 
   it('limbs turn where they leave the body: a click on a limb turns its first bone, whose hand or foot follows and whose pivot tears the rigid cut little (printed)', () => {
@@ -335,6 +338,9 @@ describe('computeSkinWeights + skinVertices on every shared character', () => {
       `hand/foot/head takes >= half on ${endHalf}; limb vertices within 1 px of their bone ${((100 * near) / total).toFixed(1)} %;`,
       `mean ρ0 ${(rho0 / limbs).toFixed(1)} px; mean rigid tear at 90° (pick region border, √2·r) ${(tear / limbs).toFixed(1)} px`,
     );
+    // A floor at what is measured (30 of 64 limbs, 35 hands, feet and heads), as above.
+    expect(tipHalf).toBeGreaterThanOrEqual(Math.floor(0.45 * limbs));
+    expect(endHalf).toBeGreaterThanOrEqual(Math.floor(0.5 * limbs));
     // The limbs that start at a limb root blend in nearer their pivots than the same limbs about their branch points
     // (the paper's bones, `bendJoints: false`): by at least a quarter on the mean, and none later by more than 10 %
     // (where an ancestor's band, not the part's border, sets ρ0, the root cannot help).
