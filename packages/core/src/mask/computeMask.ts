@@ -6,7 +6,7 @@ import { colourRuns } from './colourRuns.ts';
 import { estimateBorderColour } from './estimateBorderColour.ts';
 import { fillHoles } from './fillHoles.ts';
 import { hasTransparency } from './hasTransparency.ts';
-import { darkestChannel, inkForeground } from './inkForeground.ts';
+import { darkestChannel, inkForeground, type FoundPaper } from './inkForeground.ts';
 import { findPaper } from './findPaper.ts';
 import { keepLargestPiece, type KeptPiece } from './keepLargestPiece.ts';
 import { labelComponents } from './labelComponents.ts';
@@ -103,9 +103,9 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
     // One flat colour: a blank page, not a character filling the frame.
     throw new HoneError('NO_FOREGROUND', 'the picture is one flat colour: no character stands out from the background');
   }
-  if (method === 'auto' && (isOutline(fg, width, height, kept) || isSheet(picture, kept))) {
-    return finish(picture, ink(picture, options), 'ink', options);
-  }
+  if (method === 'auto' && isOutline(fg, width, height, kept)) return finish(picture, ink(picture, options), 'ink', options);
+  const sheet = method === 'auto' ? sheetOf(picture, kept) : null;
+  if (sheet) return finish(picture, ink(picture, options, sheet), 'ink', options);
   return check(picture, fg, kept.area, 'background', options);
 }
 
@@ -137,14 +137,14 @@ function fromAlpha(picture: Picture, options: MaskOptions): MaskResult {
   return check(picture, fg, kept.area, 'alpha', options);
 }
 
-function ink(picture: Picture, options: MaskOptions): Uint8Array {
+function ink(picture: Picture, options: MaskOptions, found?: FoundPaper): Uint8Array {
   return inkForeground(picture, {
     window: options.inkWindow ?? 1 / 16,
     contrast: options.inkContrast ?? 4.5,
     speckFraction: options.speckFraction ?? 0.005,
     closeRadius: options.closeRadius,
     grow: options.grow,
-  });
+  }, found);
 }
 
 /**
@@ -161,14 +161,17 @@ function isOutline(fg: Uint8Array, width: number, height: number, kept: KeptPiec
 }
 
 /**
- * True when what stands out from a flat border is a sheet of paper with a drawing on it (a photo of a page on a
- * table, `findPaper`): first a cheap look, a piece covering at least a fifth of the picture and 60 % of its box.
+ * When what stands out from a flat border is a sheet of paper with a drawing on it (a photo of a page on a table,
+ * `findPaper`), the page found (for the ink method), else null: first a cheap look, a piece covering at least a
+ * fifth of the picture and 60 % of its box.
  */
-function isSheet(picture: Picture, piece: LargestPiece): boolean {
+function sheetOf(picture: Picture, piece: LargestPiece): FoundPaper | null {
   const { width, height } = picture;
   const [x0, y0, x1, y1] = piece.box;
-  if (piece.area < 0.2 * width * height || piece.area < 0.6 * (x1 - x0) * (y1 - y0)) return false;
-  return findPaper(picture, darkestChannel(picture)) !== null;
+  if (piece.area < 0.2 * width * height || piece.area < 0.6 * (x1 - x0) * (y1 - y0)) return null;
+  const grey = darkestChannel(picture);
+  const paper = findPaper(picture, grey);
+  return paper ? { grey, paper } : null;
 }
 
 /** Keeps the largest piece of `fg` (or, with `keepPieces`, every piece but specks) and checks it. */

@@ -125,7 +125,7 @@ function holdsDrawing(grey: Uint8Array, sheet: Uint8Array, page: number): boolea
 }
 
 /**
- * The page's grey level: the most common grey level (in bins of 8) of the sheet; null-safe for an empty sheet.
+ * The page's grey level: the most common grey level of the sheet, in bins of 8 (the middle of the bin).
  * The paper dominates a page with a drawing on it, whatever the ink.
  */
 function paperLevel(grey: Uint8Array, sheet: Uint8Array): number {

@@ -5,6 +5,12 @@ import { fillHoles } from './fillHoles.ts';
 import { findPaper } from './findPaper.ts';
 import { morphology } from './morphology.ts';
 
+/** `darkestChannel` of a picture and `findPaper` on it, computed once. */
+export interface FoundPaper {
+  readonly grey: Uint8Array;
+  readonly paper: ReturnType<typeof findPaper>;
+}
+
 /** Settings of the ink method (`computeMask` gives the defaults). */
 export interface InkSettings {
   /** Window of the paper estimate, as a fraction of the picture's larger side. */
@@ -28,16 +34,17 @@ export interface InkSettings {
  * ink as well as pencil and marker; transparent pixels read as white paper. The closing and the
  * growth scale with the drawing's size (the larger side of the ink's bounding box), so the same
  * drawing photographed at another resolution gives the same mask.
+ * @param known The grey levels and `findPaper`'s answer when the caller has them already (else computed).
  * @returns A new `width * height` 0/1 mask, row-major (possibly several pieces).
  * @example inkForeground(photo, { window: 1 / 16, contrast: 4.5, speckFraction: 0.005 })
  */
-export function inkForeground(picture: Picture, settings: InkSettings): Uint8Array {
+export function inkForeground(picture: Picture, settings: InkSettings, known?: FoundPaper): Uint8Array {
   const { width, height } = picture;
-  const grey = darkestChannel(picture);
+  const grey = known?.grey ?? darkestChannel(picture);
   // A photo that shows the table round the page (`findPaper`): the drawing is found on the page alone, cropped to
   // it and with blank paper beyond its edge, as if the photo were of the page (else the step to the backdrop reads
   // as a line of ink along the page's edge, and a drawing touching that edge is not closed by the picture's).
-  const paper = findPaper(picture, grey);
+  const paper = known ? known.paper : findPaper(picture, grey);
   if (!paper) return inkOnGrey(grey, width, height, settings);
   const { sheet, page } = paper;
   let [x0, x1, y0, y1] = [width, 0, height, 0];

@@ -2,7 +2,7 @@
 // the step from the page to the table as a line of ink all along the page's edge, and filling the outline filled
 // the page: char1 on a brown table gave "the whole picture is foreground" (ink method) or a mask of the page
 // (auto, IoU 0.50; 0.24–0.33 on char2–4); a white margin did the same. `findPaper` finds the page first.
-// Measured now: brown table and white margin give the photo's own IoU (0.962–0.985); the page turned 7° on the
+// Measured now: brown table and white margin give the photo's own IoU (0.961–0.985); the page turned 7° on the
 // table 0.967 / 0.960 / 0.965 / 0.952.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { computeMask } from '../../src/mask/computeMask.ts';
