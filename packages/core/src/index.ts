@@ -2,6 +2,7 @@
 export * from './types.ts';
 export * from './errors.ts';
 export { computeMask, type MaskOptions, type MaskResult } from './mask/computeMask.ts';
+export type { RunList } from './mask/pushRun.ts';
 export { traceContours } from './contour/traceContours.ts';
 export { traceContour } from './contour/traceContour.ts';
 export { strokeToContour } from './stroke/strokeToContour.ts';

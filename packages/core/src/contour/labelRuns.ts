@@ -1,4 +1,5 @@
 import type { Mask } from '../types.ts';
+import type { RunList } from '../mask/pushRun.ts';
 
 /**
  * The mask's pixel runs, labelled into connected pieces: foreground runs 8-connected, background runs
@@ -20,13 +21,17 @@ export interface MaskRuns {
 /**
  * Splits every row of `mask` into runs of equal value and labels them by union-find: one linear pass
  * over the bytes (four at a time where a 32-bit word is uniform), then work proportional to the runs.
+ * Given the mask's foreground runs (`foreground`, e.g. those it was painted from), it skips the pass
+ * over the bytes and works from them alone, with the same result.
  * @param mask The binary mask (nonzero = foreground).
+ * @param foreground Optional: the mask's foreground runs (see the mask step's `RunList`: row, first
+ *   column, end column exclusive; sorted by row then column), exactly its nonzero pixels.
  * @returns The labelled runs; see `MaskRuns` for the layout.
  * @example labelRuns(mask).count
  */
-export function labelRuns(mask: Mask): MaskRuns {
+export function labelRuns(mask: Mask, foreground?: RunList): MaskRuns {
   const { width: w, height: h, data } = mask;
-  const runs = extractRuns(data, w, h);
+  const runs = foreground ? runsOfList(foreground, w, h) : extractRuns(data, w, h);
   const parent = new Int32Array(runs.count);
   for (let k = 0; k < runs.count; k++) parent[k] = k;
   for (let y = 1; y < h; y++) uniteRows(runs, parent, runs.rowStart[y - 1], runs.rowStart[y], runs.rowStart[y + 1]);
@@ -95,6 +100,51 @@ function extractRuns(data: Uint8Array, w: number, h: number): RawRuns {
     start[count] = runBegin - rowBegin;
     end[count] = w;
     value[count++] = cur;
+  }
+  rowStart[h] = count;
+  const row = new Int32Array(count);
+  for (let y = 0; y < h; y++) row.fill(y, rowStart[y], rowStart[y + 1]);
+  return { count, start: start.subarray(0, count), end: end.subarray(0, count), row, value: value.subarray(0, count), rowStart };
+}
+
+/** `extractRuns`' result from the foreground runs alone: each row's background runs are the gaps between them. */
+function runsOfList(list: RunList, w: number, h: number): RawRuns {
+  const { runs: fg, runCount } = list;
+  // A row holds at most one more background run than foreground runs.
+  const cap = 2 * runCount + h;
+  const start = new Int32Array(cap);
+  const end = new Int32Array(cap);
+  const value = new Uint8Array(cap);
+  const rowStart = new Int32Array(h + 1);
+  let count = 0;
+  let k = 0;
+  for (let y = 0; y < h; y++) {
+    rowStart[y] = count;
+    let x = 0; // end of what this row has so far
+    while (k < runCount && fg[4 * k] === y) {
+      const x0 = fg[4 * k + 1];
+      const x1 = fg[4 * k + 2];
+      k++;
+      if (x1 <= x0) continue;
+      if (count > rowStart[y] && x0 === x && value[count - 1] === 1) {
+        end[count - 1] = x1; // touching runs make one
+      } else {
+        if (x0 > x) {
+          start[count] = x;
+          end[count] = x0;
+          value[count++] = 0;
+        }
+        start[count] = x0;
+        end[count] = x1;
+        value[count++] = 1;
+      }
+      x = x1;
+    }
+    if (x < w) {
+      start[count] = x;
+      end[count] = w;
+      value[count++] = 0;
+    }
   }
   rowStart[h] = count;
   const row = new Int32Array(count);

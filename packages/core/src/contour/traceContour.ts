@@ -62,13 +62,26 @@ export function traceContour(mask: Mask, startX: number, startY: number, entry =
   let firstBack = -1;
   // Each step passes one (pixel, background run) pair; a pixel has at most 4 runs, so this bounds a correct trace.
   const maxSteps = 4 * w * h + 8;
+  // Ring offsets in the row-major data, for pixels whose 8 neighbours all lie inside the picture.
+  const offset = DX.map((dx, k) => DY[k] * w + dx);
   for (let step = 0; step < maxSteps; step++) {
     let found = -1;
-    for (let k = 1; k < 8; k++) {
-      const dir = (back + k) & 7;
-      if (fg(x + DX[dir], y + DY[dir])) {
-        found = dir;
-        break;
+    if (x > 0 && y > 0 && x < w - 1 && y < h - 1) {
+      const at = y * w + x;
+      for (let k = 1; k < 8; k++) {
+        const dir = (back + k) & 7;
+        if (data[at + offset[dir]] !== 0) {
+          found = dir;
+          break;
+        }
+      }
+    } else {
+      for (let k = 1; k < 8; k++) {
+        const dir = (back + k) & 7;
+        if (fg(x + DX[dir], y + DY[dir])) {
+          found = dir;
+          break;
+        }
       }
     }
     if (found < 0) break; // a lone pixel

@@ -1,5 +1,6 @@
 import type { Contour, ContourSet, Mask } from '../types.ts';
 import { HoneError } from '../errors.ts';
+import type { RunList } from '../mask/pushRun.ts';
 import { labelRuns, type MaskRuns } from './labelRuns.ts';
 import { traceContour } from './traceContour.ts';
 
@@ -20,14 +21,17 @@ import { traceContour } from './traceContour.ts';
  * negative one. Outline points are pixel centres; a 1-pixel neck is passed twice (the point repeats),
  * and a lone pixel gives a 1-point outer contour (later steps reject it).
  *
- * Cost: one pass over the mask bytes plus work proportional to runs and contour length.
+ * Cost: one pass over the mask bytes plus work proportional to runs and contour length; given the
+ * mask's foreground runs (`foreground`, as the mask step found them: `MaskResult.runs`), no pass over
+ * the bytes, and the same contours.
  * @param mask The binary mask (1 = foreground), image pixels, origin top-left, y down.
+ * @param foreground Optional: the mask's foreground runs, exactly its nonzero pixels (see `labelRuns`).
  * @returns `{ outer, holes }`, points `[x0, y0, ...]` in image pixels.
  * @throws HoneError `NO_FOREGROUND` when the mask has no foreground pixel.
  * @example const { outer, holes } = traceContours(mask);
  */
-export function traceContours(mask: Mask): ContourSet {
-  const runs = labelRuns(mask);
+export function traceContours(mask: Mask, foreground?: RunList): ContourSet {
+  const runs = labelRuns(mask, foreground);
   const piece = largestPiece(runs);
   if (piece < 0) throw new HoneError('NO_FOREGROUND', 'the mask has no foreground pixel to trace');
   const sx = runs.start[piece];

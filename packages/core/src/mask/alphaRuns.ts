@@ -16,13 +16,17 @@ export function alphaRuns(picture: Picture): RunList {
     const words = new Int32Array(data.buffer, data.byteOffset, width * height);
     for (let y = 0; y < height; y++) {
       const row = y * width;
-      let x = 0;
-      while (x < width) {
-        while (x < width && words[row + x] >= 0) x++;
-        if (x === width) break;
-        const start = x;
-        while (x < width && words[row + x] < 0) x++;
-        runs = pushRun(runs, runCount++, y, start, x);
+      const end = row + width;
+      let i = row;
+      while (i < end) {
+        // Eight words at a time first: all transparent when no sign bit is set in their OR, all opaque when it is in their AND.
+        while (i + 8 <= end && (words[i] | words[i + 1] | words[i + 2] | words[i + 3] | words[i + 4] | words[i + 5] | words[i + 6] | words[i + 7]) >= 0) i += 8;
+        while (i < end && words[i] >= 0) i++;
+        if (i === end) break;
+        const start = i;
+        while (i + 8 <= end && (words[i] & words[i + 1] & words[i + 2] & words[i + 3] & words[i + 4] & words[i + 5] & words[i + 6] & words[i + 7]) < 0) i += 8;
+        while (i < end && words[i] < 0) i++;
+        runs = pushRun(runs, runCount++, y, start - row, i - row);
       }
     }
     return { runs, runCount };

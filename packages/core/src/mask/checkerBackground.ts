@@ -1,5 +1,5 @@
 import type { Picture } from '../types.ts';
-import { forEachBorderPixel } from './estimateBorderColour.ts';
+import { borderPixels } from './estimateBorderColour.ts';
 import { labelComponents } from './labelComponents.ts';
 
 /** Least share of the border the two colours must cover together (a tight sprite touches its border), and each alone. */
@@ -32,12 +32,16 @@ export function checkerBackground(picture: Picture, tolerance: number): Uint8Arr
   const counts = new Uint32Array(4096);
   const sums = new Float64Array(3 * 4096);
   let total = 0;
-  forEachBorderPixel(width, height, (i) => {
-    const bin = ((data[4 * i] >> 4) << 8) | ((data[4 * i + 1] >> 4) << 4) | (data[4 * i + 2] >> 4);
+  const ring = borderPixels(width, height);
+  for (let k = 0; k < ring.length; k++) {
+    const j = 4 * ring[k];
+    const bin = ((data[j] >> 4) << 8) | ((data[j + 1] >> 4) << 4) | (data[j + 2] >> 4);
     counts[bin]++;
-    for (let c = 0; c < 3; c++) sums[3 * bin + c] += data[4 * i + c];
+    sums[3 * bin] += data[j];
+    sums[3 * bin + 1] += data[j + 1];
+    sums[3 * bin + 2] += data[j + 2];
     total++;
-  });
+  }
   let first = 0;
   let second = -1;
   for (let bin = 1; bin < 4096; bin++) {

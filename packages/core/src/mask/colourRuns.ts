@@ -15,7 +15,7 @@ const littleEndian = new Uint8Array(new Uint32Array([1]).buffer)[0] === 1;
  * (alpha ≤ 127) are background and are counted, so a caller learns for free whether alpha is real.
  *
  * A pixel exactly of the background colour, or repeating the colour that opened its run (a flat
- * fill), costs one comparison of its 32-bit word.
+ * fill), costs one comparison of its 32-bit word, or an eighth of one where eight such words follow.
  * @example colourRuns(photo, 255, 255, 255, 48).runCount
  */
 export function colourRuns(picture: Picture, r: number, g: number, b: number, tolerance: number): ColourRuns {
@@ -30,35 +30,44 @@ export function colourRuns(picture: Picture, r: number, g: number, b: number, to
   let transparent = 0;
   for (let y = 0; y < height; y++) {
     const row = y * width;
-    let x = 0;
-    while (x < width) {
-      // Tight loops over the two common cases: the background colour, and a flat fill.
-      while (x < width && words[row + x] === background) x++;
-      if (x === width) break;
-      const first = words[row + x];
+    const end = row + width;
+    let i = row;
+    while (i < end) {
+      // Tight loops over the two common cases: the background colour, and a flat fill; eight words
+      // at a time first (one test of their XOR with the colour), the last few one by one.
+      while (i + 8 <= end && sameWord8(words, i, background)) i += 8;
+      while (i < end && words[i] === background) i++;
+      if (i === end) break;
+      const first = words[i];
       if (first >= 0) {
         transparent++;
-        x++;
+        i++;
         continue;
       }
       if (distance(first, r, g, b) <= tolerance) {
-        x++;
+        i++;
         continue;
       }
-      const start = x++;
-      while (x < width) {
-        const v = words[row + x];
+      const start = i++;
+      while (i + 8 <= end && sameWord8(words, i, first)) i += 8;
+      while (i < end) {
+        const v = words[i];
         if (v === first) {
-          x++;
+          i++;
           continue;
         }
         if (v === background || v >= 0 || distance(v, r, g, b) <= tolerance) break;
-        x++;
+        i++;
       }
-      runs = pushRun(runs, runCount++, y, start, x);
+      runs = pushRun(runs, runCount++, y, start - row, i - row);
     }
   }
   return { runs, runCount, transparent };
+}
+
+/** True when the eight words from `i` on all equal `v`. */
+function sameWord8(words: Int32Array, i: number, v: number): boolean {
+  return ((words[i] ^ v) | (words[i + 1] ^ v) | (words[i + 2] ^ v) | (words[i + 3] ^ v) | (words[i + 4] ^ v) | (words[i + 5] ^ v) | (words[i + 6] ^ v) | (words[i + 7] ^ v)) === 0;
 }
 
 /** |ΔR| + |ΔG| + |ΔB| between the little-endian RGBA word `v` and `(r, g, b)`. */

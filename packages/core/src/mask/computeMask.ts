@@ -59,6 +59,12 @@ export interface MaskOptions {
 export interface MaskResult {
   readonly mask: Mask;
   readonly method: MaskMethod;
+  /**
+   * The mask's foreground runs (see `RunList`: row, first column, end column exclusive, image pixels; sorted by row
+   * then column), exactly its pixels set to 1, when the method found the mask as runs (`'alpha'` and `'background'`
+   * without `keepPieces`): `traceContours(mask, runs)` then need not scan the mask again. Absent otherwise.
+   */
+  readonly runs?: RunList;
 }
 
 /**
@@ -106,7 +112,7 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
   if (method === 'auto' && isOutline(fg, width, height, kept)) return finish(picture, ink(picture, options), 'ink', options);
   const sheet = method === 'auto' ? sheetOf(picture, kept) : null;
   if (sheet) return finish(picture, ink(picture, options, sheet), 'ink', options);
-  return check(picture, fg, kept.area, 'background', options);
+  return check(picture, fg, kept.area, 'background', options, kept.pieceRuns);
 }
 
 const numericOptions = ['minPieceArea', 'speckFraction', 'minArea', 'tolerance', 'paperSpread', 'inkContrast', 'inkWindow', 'closeRadius', 'grow'] as const;
@@ -134,7 +140,7 @@ function fromAlpha(picture: Picture, options: MaskOptions): MaskResult {
     const filled = fillHoles(fg, width, height);
     return finish(picture, filled, 'alpha', options);
   }
-  return check(picture, fg, kept.area, 'alpha', options);
+  return check(picture, fg, kept.area, 'alpha', options, kept.pieceRuns);
 }
 
 function ink(picture: Picture, options: MaskOptions, found?: FoundPaper): Uint8Array {
@@ -205,8 +211,8 @@ function largestArea(fg: Uint8Array, width: number, height: number): number {
   return best;
 }
 
-/** Checks that the kept piece of `area` pixels is neither nothing nor everything. */
-function check(picture: Picture, fg: Uint8Array, area: number, method: MaskMethod, options: MaskOptions): MaskResult {
+/** Checks that the kept piece of `area` pixels is neither nothing nor everything; `runs`, when given, are `fg`'s runs. */
+function check(picture: Picture, fg: Uint8Array, area: number, method: MaskMethod, options: MaskOptions, runs?: RunList): MaskResult {
   const { width, height } = picture;
   if (area === width * height) {
     const why = method === 'alpha' ? 'no pixel is transparent' : 'nothing in it looks like background';
@@ -217,7 +223,8 @@ function check(picture: Picture, fg: Uint8Array, area: number, method: MaskMetho
     const why = method === 'alpha' ? 'every pixel is transparent' : method === 'ink' ? 'no ink darker than the paper' : 'nothing differs from the background colour';
     throw new HoneError('NO_FOREGROUND', `no foreground found (${method} method): ${why}${area > 0 ? ` beyond a speck of ${area} px` : ''}`);
   }
-  return { mask: { width, height, data: fg }, method };
+  const mask = { width, height, data: fg };
+  return runs ? { mask, method, runs } : { mask, method };
 }
 
 /** True when some pixel is not fully opaque. */

@@ -23,20 +23,43 @@ export function estimateBorderColour(picture: Picture): BorderColour {
   const hg = new Uint32Array(256);
   const hb = new Uint32Array(256);
   let transparent = 0;
-  forEachBorderPixel(width, height, (i) => {
-    if (data[4 * i + 3] < 128) transparent++;
-    hr[data[4 * i]]++;
-    hg[data[4 * i + 1]]++;
-    hb[data[4 * i + 2]]++;
-  });
+  const ring = borderPixels(width, height);
+  // The ring's colours, gathered once: the second pass reads them from here, not from all over the picture.
+  const rgb = new Uint8Array(3 * ring.length);
+  for (let k = 0; k < ring.length; k++) {
+    const j = 4 * ring[k];
+    if (data[j + 3] < 128) transparent++;
+    hr[(rgb[3 * k] = data[j])]++;
+    hg[(rgb[3 * k + 1] = data[j + 1])]++;
+    hb[(rgb[3 * k + 2] = data[j + 2])]++;
+  }
   const r = histogramMedian(hr);
   const g = histogramMedian(hg);
   const b = histogramMedian(hb);
   const hd = new Uint32Array(766);
-  forEachBorderPixel(width, height, (i) => {
-    hd[Math.abs(data[4 * i] - r) + Math.abs(data[4 * i + 1] - g) + Math.abs(data[4 * i + 2] - b)]++;
-  });
+  for (let k = 0; k < 3 * ring.length; k += 3) hd[Math.abs(rgb[k] - r) + Math.abs(rgb[k + 1] - g) + Math.abs(rgb[k + 2] - b)]++;
   return { r, g, b, spread: histogramMedian(hd), transparent };
+}
+
+/**
+ * The indices (row-major, `y * width + x`) of the pixels of the outermost ring, each once, in the order
+ * `forEachBorderPixel` visits them: a flat array to loop over where a callback per pixel would cost more
+ * than the work it does.
+ * @example borderPixels(4, 3).length // 10
+ */
+export function borderPixels(width: number, height: number): Int32Array {
+  const count = height > 1 && width > 1 ? 2 * width + 2 * (height - 2) : width * height;
+  const ring = new Int32Array(count);
+  let n = 0;
+  for (let x = 0; x < width; x++) {
+    ring[n++] = x;
+    if (height > 1) ring[n++] = (height - 1) * width + x;
+  }
+  for (let y = 1; y < height - 1; y++) {
+    ring[n++] = y * width;
+    if (width > 1) ring[n++] = y * width + width - 1;
+  }
+  return ring;
 }
 
 /**

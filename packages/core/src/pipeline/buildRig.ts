@@ -127,11 +127,12 @@ export function buildRig(picture: Picture, options: RigOptions = {}, timings?: R
   }
   let t = now();
   const maskOptions: MaskOptions = options.pieces ? { ...options.mask, keepPieces: true, minPieceArea: options.minPieceArea ?? options.mask?.minPieceArea } : (options.mask ?? {});
-  const { mask, method } = computeMask(picture, maskOptions);
+  const { mask, method, runs } = computeMask(picture, maskOptions);
   t = lapTime(timings, 'mask', t);
   const cutOptions = withInnerLines(picture, mask, method, options);
   if (!options.pieces) {
-    const main = rigPiece(traceContours(mask), cutOptions, timings, t);
+    // The mask step's runs spare the contour step its own pass over the mask.
+    const main = rigPiece(traceContours(mask, runs), cutOptions, timings, t);
     return rigOf(picture.width, picture.height, method, [main], mask);
   }
   const masks = splitPieces(mask);

@@ -4,12 +4,20 @@
  * Point 0 and the point farthest from it are always kept (they split the loop into two open chains).
  * @param points `[x0, y0, ...]`, image pixels, closed, no repeated closing point.
  * @param tolerance Largest distance in pixels of a dropped point from its replacing segment (≥ 0).
+ * @param strength Optional, `n` values (one per point), filled with the squared tolerance below which each point
+ *   is kept: the least squared distance of the splits that led to it (its own included), Infinity for the two
+ *   points always kept, 0 for a dropped point. A larger tolerance splits the same spans at the same points, only
+ *   fewer of them, so `douglasPeuckerAt(strength, t)` is this function's result for any `t ≥ tolerance`.
  * @returns Indices of the kept points, ascending, starting with 0.
  * @example douglasPeuckerClosed(points, 0.75)
  */
-export function douglasPeuckerClosed(points: Float64Array, tolerance: number): Uint32Array {
+export function douglasPeuckerClosed(points: Float64Array, tolerance: number, strength?: Float64Array): Uint32Array {
   const n = points.length >> 1;
-  if (n <= 3) return Uint32Array.from({ length: n }, (_, i) => i);
+  if (strength) strength.fill(0, 0, n);
+  if (n <= 3) {
+    if (strength) strength.fill(Infinity, 0, n);
+    return Uint32Array.from({ length: n }, (_, i) => i);
+  }
   let far = 0;
   let farD = -1;
   for (let i = 1; i < n; i++) {
@@ -25,6 +33,14 @@ export function douglasPeuckerClosed(points: Float64Array, tolerance: number): U
   keep[n] = 1;
   const tol2 = tolerance * tolerance;
   const stack = new Int32Array(2 * n + 4);
+  // Per span on the stack, the least split distance on its way from the top (Infinity for the two first spans).
+  const spanStrength = strength ? new Float64Array(n + 2) : null;
+  if (strength) {
+    strength[0] = Infinity;
+    strength[far] = Infinity;
+    spanStrength![0] = Infinity;
+    spanStrength![1] = Infinity;
+  }
   let top = 0;
   stack[top++] = 0;
   stack[top++] = far;
@@ -49,6 +65,12 @@ export function douglasPeuckerClosed(points: Float64Array, tolerance: number): U
     }
     if (best < 0) continue;
     keep[best] = 1;
+    if (spanStrength) {
+      const through = Math.min(spanStrength[top >> 1], bestD);
+      strength![best] = through;
+      spanStrength[top >> 1] = through;
+      spanStrength[(top >> 1) + 1] = through;
+    }
     stack[top++] = a;
     stack[top++] = best;
     stack[top++] = best;
@@ -58,6 +80,23 @@ export function douglasPeuckerClosed(points: Float64Array, tolerance: number): U
   for (let i = 0; i < n; i++) m += keep[i];
   const out = new Uint32Array(m);
   for (let i = 0, k = 0; i < n; i++) if (keep[i] === 1) out[k++] = i;
+  return out;
+}
+
+/**
+ * Douglas–Peucker's kept points at `tolerance`, from the strengths a run of `douglasPeuckerClosed` at a tolerance
+ * no larger filled in (see there): the same indices as running it again at `tolerance`, without the distances.
+ * @param strength Per point, as `douglasPeuckerClosed` filled it.
+ * @param tolerance Pixels, at least the tolerance of the run that filled `strength`.
+ * @returns Indices of the kept points, ascending, starting with 0.
+ * @example const s = new Float64Array(n); douglasPeuckerClosed(points, 0.75, s); douglasPeuckerAt(s, 3)
+ */
+export function douglasPeuckerAt(strength: Float64Array, tolerance: number): Uint32Array {
+  const tol2 = tolerance * tolerance;
+  let m = 0;
+  for (let i = 0; i < strength.length; i++) if (strength[i] > tol2) m++;
+  const out = new Uint32Array(m);
+  for (let i = 0, k = 0; i < strength.length; i++) if (strength[i] > tol2) out[k++] = i;
   return out;
 }
 

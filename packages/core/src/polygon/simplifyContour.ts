@@ -1,7 +1,7 @@
 import type { Contour } from '../types.ts';
 import { HoneError } from '../errors.ts';
 import { signedArea } from '../math/polygonArea.ts';
-import { douglasPeuckerClosed } from './douglasPeuckerClosed.ts';
+import { douglasPeuckerAt, douglasPeuckerClosed } from './douglasPeuckerClosed.ts';
 import { findEdgeConflicts } from './findEdgeConflicts.ts';
 import { refineUntilSimple } from './refineUntilSimple.ts';
 import { resampleEvenly } from './resampleEvenly.ts';
@@ -68,11 +68,13 @@ export function simplifyContour(contour: Contour, options: SimplifyOptions = {})
   // Start where the shape says, not where the tracer began: translating or turning the picture then gives the
   // same polygon, moved (Douglas–Peucker and the resampling both depend on the start).
   const source = snapToGrid(separateRepeatedPoints(rotateOutline(input, canonicalStart(input))));
-  const pixelKept = keptOrAll(douglasPeuckerClosed(source, 1 - detail / 2), n);
+  // Each point's strength lets step 3b's larger tolerance pick its points without running Douglas–Peucker again.
+  const strength = new Float64Array(n);
+  const pixelKept = keptOrAll(douglasPeuckerClosed(source, 1 - detail / 2, strength), n);
   const length = edgeLength(source, pixelKept, Math.abs(area), detail);
   // Noise grows with the shape (step 3b): a third of an edge, once that exceeds the pixel tolerance.
   const tolerance = length / 3;
-  const kept = tolerance > 1 - detail / 2 ? keptOrAll(douglasPeuckerClosed(source, tolerance), n) : pixelKept;
+  const kept = tolerance > 1 - detail / 2 ? keptOrAll(douglasPeuckerAt(strength, tolerance), n) : pixelKept;
   // A coarse edge length can fold a small shape flat: halve it until the result is sound.
   for (let l = length; l >= 0.25; l /= 2) {
     const outline = resampleEvenly(source, kept, l);
