@@ -9,6 +9,16 @@ import { pointsBounds } from '../math/pointsBounds.ts';
 /** Largest lag of a limb end behind its bone (`skinLag`) kept with smooth skinning, as a fraction of the character's size. */
 const maxLagFraction = 0.03;
 
+/**
+ * Density of the smooth try's deformation mesh when the options name none (`refineMesh`'s default is 1). Each blend
+ * band is the shortest whose linear triangles fold nothing (`tuneBlendBands`); halving the triangles lets shorter
+ * bands pass, so more limbs follow their bones: on the shared characters, tip regions taking at least half of a
+ * 90° turn go from 41 to 51 of 130 bones, and the motion presets kept smooth from 16 to 24 of 64 (all sprites;
+ * the drawings' bands are bounded by their seams, not by the triangles). An export can afford the 4× mesh (about
+ * 60 ms more per export); the editor keeps its coarser mesh for speed.
+ */
+const smoothDensity = 2;
+
 /** The puppet an export uses and its posed frames. */
 export interface ChosenDeformation {
   readonly puppet: Puppet;
@@ -29,7 +39,8 @@ export interface ChosenDeformation {
  * blend bands are long (a pivot deep in the body) a limb takes only part of its bone's turn and the motion
  * all but vanishes (a wave that does not lift the hand). So the smooth puppet is tried first and kept only
  * when no triangle of any frame folds or shrinks below a fifth of its area (`foldedTriangles`) and no limb end
- * lags its bone by more than 3 % of the character's size (`skinLag`).
+ * lags its bone by more than 3 % of the character's size (`skinLag`). The smooth puppet's mesh is twice as fine
+ * as `refineMesh`'s default unless `options.density` says otherwise (see `smoothDensity`).
  * @param rig The contour CDT and skeleton (e.g. a `Rig`).
  * @param animation Over the skeleton's bones (as `createMotion` makes it from `buildBoneHierarchy(rig.skeleton)`).
  * @param options `deformation: 'rigid'` skips the smooth try; `'smooth'` keeps smooth whatever folds.
@@ -38,7 +49,7 @@ export interface ChosenDeformation {
  */
 export function chooseDeformation(rig: { readonly mesh: TriMesh; readonly skeleton: Skeleton }, animation: Animation, options: PuppetOptions = {}): ChosenDeformation {
   if (options.deformation !== 'rigid') {
-    const smooth = buildPuppet(rig, { ...options, deformation: 'smooth' });
+    const smooth = buildPuppet(rig, { ...options, deformation: 'smooth', density: options.density ?? smoothDensity });
     const frames = posedFrames(smooth, animation);
     if (smooth.deformation === 'smooth') {
       let folds = 0;

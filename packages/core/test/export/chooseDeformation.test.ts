@@ -6,7 +6,7 @@ import { createMotion } from '../../src/animate/createMotion.ts';
 import { buildBoneHierarchy } from '../../src/hierarchy/buildBoneHierarchy.ts';
 import { chooseDeformation } from '../../src/export/chooseDeformation.ts';
 import { skinLag } from '../../src/export/skinLag.ts';
-import { drawingPath, loadPicture } from '../helpers/loadPicture.ts';
+import { drawingPath, kenneyPath, loadPicture } from '../helpers/loadPicture.ts';
 
 let rig: Rig;
 beforeAll(async () => {
@@ -44,5 +44,17 @@ describe('chooseDeformation', () => {
     const wave = createMotion('wave', rig.skeleton, buildBoneHierarchy(rig.skeleton)).animation;
     const still = chooseDeformation(rig, { ...wave, rotations: [] });
     expect([still.puppet.deformation, still.reason]).toEqual(['smooth', undefined]);
+  });
+
+  it('tries smooth on a mesh twice as fine as the default: zombie_stand walks smooth, where the default mesh lags', async () => {
+    const zombie = buildRig(await loadPicture(kenneyPath('zombie_stand')));
+    const walk = createMotion('walk', zombie.skeleton, buildBoneHierarchy(zombie.skeleton)).animation;
+    const chosen = chooseDeformation(zombie, walk);
+    expect([chosen.puppet.deformation, chosen.reason]).toEqual(['smooth', undefined]);
+    const coarse = chooseDeformation(zombie, walk, { density: 1 });
+    expect(coarse.puppet.deformation).toBe('rigid');
+    expect(coarse.reason).toMatch(/^smooth skinning lags a limb end/);
+    // Twice as fine: about 4× the vertices of the default mesh.
+    expect(chosen.puppet.mesh.vertices.length).toBeGreaterThan(3 * buildPuppet(zombie, { deformation: 'smooth' }).mesh.vertices.length);
   });
 });
