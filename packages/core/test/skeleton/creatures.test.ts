@@ -1,0 +1,83 @@
+// Held-out style check of "one end per limb": random creatures that no threshold was tuned on. A round body with 2–6
+// limbs (each two capsules, bent at the middle, 2.5–6 widths long, 12–32 px wide), limbs at least 40° apart, painted
+// at three scales. Expected: an end joint within its radius (+3 px) of every limb's tip, and at most one end joint
+// more, inside the body (a round body left with two limbs is a part of its own: the third branch at its junction).
+// Every creature of the fixed seed passes; a failure prints the creature, so that it can be replayed. Known weak
+// cases, found with limbs at fully random angles (at least 52° apart; 5 of 408 failed there): a limb 2.7 widths long
+// and 12 px wide on a body 130 px wide ends at the body's centre (the end cap search walks back into the body),
+// and a small body with two limbs can get two end joints 5–10 px apart.
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { buildRig } from '../../src/pipeline/buildRig.ts';
+import { JointKind } from '../../src/types.ts';
+import { paintShapes, type Capsule } from '../helpers/paintShapes.ts';
+
+interface Limb {
+  readonly angle: number;
+  readonly r: number;
+  readonly length: number;
+  readonly bend: number;
+}
+
+/** 2–6 limbs spread round the body (even spacing, jittered, so no two are within 40°). */
+const creature = fc.record({
+  body: fc.integer({ min: 35, max: 70 }),
+  start: fc.integer({ min: 0, max: 359 }),
+  limbs: fc.array(
+    fc.record({ jitter: fc.integer({ min: -10, max: 10 }), r: fc.integer({ min: 6, max: 16 }), length: fc.integer({ min: 25, max: 60 }), bend: fc.integer({ min: -10, max: 10 }) }),
+    { minLength: 2, maxLength: 6 },
+  ),
+});
+
+/** The creature's limbs in degrees and widths (what a failure prints). */
+function limbsOf(spec: { start: number; limbs: readonly { jitter: number; r: number; length: number; bend: number }[] }): Limb[] {
+  const step = 360 / spec.limbs.length;
+  return spec.limbs.map((l, i) => ({ angle: spec.start + i * step + Math.min(step / 2 - 20, Math.abs(l.jitter)) * Math.sign(l.jitter), r: l.r, length: l.length / 10, bend: l.bend / 10 }));
+}
+
+/** Paints the creature at `scale` and returns its limb tips [x, y, r] and the body's centre and radius (image pixels). */
+function paint(body: number, limbs: readonly Limb[], scale: number) {
+  const c = 250 * Math.max(1, scale);
+  const capsules: Capsule[] = [[c, c, c, c, body * scale]];
+  const tips: [number, number, number][] = [];
+  for (const l of limbs) {
+    const r = l.r * scale;
+    const a = (l.angle * Math.PI) / 180;
+    const [x0, y0] = [c + Math.cos(a) * (body * scale - r), c + Math.sin(a) * (body * scale - r)];
+    const half = l.length * r;
+    const [x1, y1] = [x0 + Math.cos(a) * half, y0 + Math.sin(a) * half];
+    const b = a + l.bend * 0.8;
+    const [x2, y2] = [x1 + Math.cos(b) * half, y1 + Math.sin(b) * half];
+    capsules.push([x0, y0, x1, y1, r], [x1, y1, x2, y2, r]);
+    tips.push([x2, y2, r]);
+  }
+  return { picture: paintShapes({ width: 2 * c, height: 2 * c, capsules }), tips, centre: c, radius: body * scale };
+}
+
+describe('one end per limb on random creatures (none tuned on)', () => {
+  // [scale, creatures]
+  const cases = [[0.4, 80], [1, 60], [2, 25]] as const;
+  for (const [scale, runs] of cases) {
+    it(`scale ${scale}: every limb tip gets an end joint, at most one more inside the body (${runs} creatures)`, () => {
+      const failures: string[] = [];
+      fc.assert(
+        fc.property(creature, (spec) => {
+          const limbs = limbsOf(spec);
+          const { picture, tips, centre, radius } = paint(spec.body, limbs, scale);
+          const { joints, jointKinds } = buildRig(picture).skeleton;
+          const ends: [number, number][] = [];
+          for (let j = 0; j < jointKinds.length; j++) if (jointKinds[j] === JointKind.end) ends.push([joints[2 * j], joints[2 * j + 1]]);
+          const near = ([u, v]: [number, number], [x, y, r]: [number, number, number]) => Math.hypot(u - x, v - y) <= r + 3;
+          const everyTip = tips.every((tip) => ends.some((end) => near(end, tip)));
+          const extra = ends.filter((end) => !tips.some((tip) => near(end, tip)));
+          const ok = everyTip && extra.length <= 1 && extra.every(([u, v]) => Math.hypot(u - centre, v - centre) < radius);
+          if (!ok) failures.push(`${JSON.stringify({ body: spec.body, limbs })}: ${ends.length} ends for ${tips.length} limbs${everyTip ? '' : ', a tip without an end'}${extra.length > 0 ? `, extra ${JSON.stringify(extra.map(([u, v]) => [Math.round(u), Math.round(v)]))}` : ''}`);
+          return true;
+        }),
+        { numRuns: runs, seed: 2026 },
+      );
+      console.log(`creatures at scale ${scale}: ${runs - failures.length} of ${runs} right${failures.map((f) => `\n  ${f}`).join('')}`);
+      expect(failures).toEqual([]);
+    }, 120_000);
+  }
+});
