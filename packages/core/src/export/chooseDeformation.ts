@@ -5,19 +5,31 @@ import { foldedTriangles } from './foldedTriangles.ts';
 import { posedFrames, type PosedFrames } from './posedFrames.ts';
 import { skinLag } from './skinLag.ts';
 import { pointsBounds } from '../math/pointsBounds.ts';
+import { meshSpacing } from '../refine/meshSpacing.ts';
 
 /** Largest lag of a limb end behind its bone (`skinLag`) kept with smooth skinning, as a fraction of the character's size. */
 const maxLagFraction = 0.03;
 
 /**
- * Density of the smooth try's deformation mesh when the options name none (`refineMesh`'s default is 1). Each blend
- * band is the shortest whose linear triangles fold nothing (`tuneBlendBands`); halving the triangles lets shorter
- * bands pass, so more limbs follow their bones: on the shared characters, tip regions taking at least half of a
- * 90° turn go from 41 to 51 of 130 bones, and the motion presets kept smooth from 16 to 24 of 64 (all sprites;
- * the drawings' bands are bounded by their seams, not by the triangles). An export can afford the 4× mesh (about
- * 60 ms more per export); the editor keeps its coarser mesh for speed.
+ * The smooth try's deformation mesh, when the options name no density: twice as fine as `refineMesh`'s default
+ * (density 2), up to about `smoothVertexBudget` vertices. Each blend band is the shortest whose linear triangles
+ * fold nothing (`tuneBlendBands`); halving the triangles lets shorter bands pass, so more limbs follow their
+ * bones: on the shared characters, tip regions taking at least half of a 90° turn go from 41 to 51 of 130 bones,
+ * and the motion presets kept smooth from 16 to 24 of 64, all of them sprites (about 1,000 vertices at density 1,
+ * 4,000 at 2). The drawings' bands are bounded by their seams, not by the triangles, and gain nothing: the budget
+ * keeps their meshes, and the export's time, near the default (char1: 2,900 vertices at density 1).
  */
-const smoothDensity = 2;
+const smoothVertexBudget = 4500;
+
+/** The density `chooseDeformation` refines the smooth try's mesh at (see `smoothVertexBudget`), in [1, 2]. */
+function smoothDensity(cdt: TriMesh): number {
+  // refineMesh's vertex count at density d: the contour's vertices plus area / (0.866 h²), h = spacing at 1 / d.
+  const { spacing, area } = meshSpacing(cdt, 1);
+  const contour = cdt.vertices.length >> 1;
+  const interior = spacing > 0 ? area / (0.866 * spacing * spacing) : 0;
+  if (!(interior > 0)) return 1;
+  return Math.min(2, Math.max(1, Math.sqrt(Math.max(0, smoothVertexBudget - contour) / interior)));
+}
 
 /** The puppet an export uses and its posed frames. */
 export interface ChosenDeformation {
@@ -39,8 +51,8 @@ export interface ChosenDeformation {
  * blend bands are long (a pivot deep in the body) a limb takes only part of its bone's turn and the motion
  * all but vanishes (a wave that does not lift the hand). So the smooth puppet is tried first and kept only
  * when no triangle of any frame folds or shrinks below a fifth of its area (`foldedTriangles`) and no limb end
- * lags its bone by more than 3 % of the character's size (`skinLag`). The smooth puppet's mesh is twice as fine
- * as `refineMesh`'s default unless `options.density` says otherwise (see `smoothDensity`).
+ * lags its bone by more than 3 % of the character's size (`skinLag`). The smooth puppet's mesh is up to twice as
+ * fine as `refineMesh`'s default unless `options.density` says otherwise (see `smoothVertexBudget`).
  * @param rig The contour CDT and skeleton (e.g. a `Rig`).
  * @param animation Over the skeleton's bones (as `createMotion` makes it from `buildBoneHierarchy(rig.skeleton)`).
  * @param options `deformation: 'rigid'` skips the smooth try; `'smooth'` keeps smooth whatever folds.
@@ -49,7 +61,7 @@ export interface ChosenDeformation {
  */
 export function chooseDeformation(rig: { readonly mesh: TriMesh; readonly skeleton: Skeleton }, animation: Animation, options: PuppetOptions = {}): ChosenDeformation {
   if (options.deformation !== 'rigid') {
-    const smooth = buildPuppet(rig, { ...options, deformation: 'smooth', density: options.density ?? smoothDensity });
+    const smooth = buildPuppet(rig, { ...options, deformation: 'smooth', density: options.density ?? smoothDensity(rig.mesh) });
     const frames = posedFrames(smooth, animation);
     if (smooth.deformation === 'smooth') {
       let folds = 0;

@@ -46,7 +46,7 @@ describe('chooseDeformation', () => {
     expect([still.puppet.deformation, still.reason]).toEqual(['smooth', undefined]);
   });
 
-  it('tries smooth on a mesh twice as fine as the default: zombie_stand walks smooth, where the default mesh lags', async () => {
+  it('tries smooth on a mesh up to twice as fine as the default: zombie_stand (a small mesh) walks smooth, where the default mesh lags', async () => {
     const zombie = buildRig(await loadPicture(kenneyPath('zombie_stand')));
     const walk = createMotion('walk', zombie.skeleton, buildBoneHierarchy(zombie.skeleton)).animation;
     const chosen = chooseDeformation(zombie, walk);
