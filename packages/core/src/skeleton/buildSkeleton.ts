@@ -18,8 +18,9 @@ import { splitBonesLeavingShape } from './splitBonesLeavingShape.ts';
 export interface SkeletonOptions {
   /**
    * Significance pruning, reach test: a terminal branch (end → nearest branch point B) is pruned when all its
-   * axis points and its limb tip lie within `minBranchRatio` × R of B, R being half the shape's local width at B,
-   * unless the protrusion test keeps it. Larger prunes more. 0 turns the test off. Default 1.5: a twig must reach
+   * axis points and its limb tip lie within `minBranchRatio` × R of B, R being the radius of B's junction disc
+   * (its junction triangle's circumcircle; half the shape's local width at B where there is none, e.g. without a
+   * mesh), unless the protrusion test keeps it. Larger prunes more. 0 turns the test off. Default 1.5: a twig must reach
    * half a local radius beyond the body's disc at its branch point to count as a part.
    */
   readonly minBranchRatio?: number;

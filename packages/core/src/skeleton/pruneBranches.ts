@@ -34,15 +34,15 @@ export interface PruneMesh {
  *   `minAreaRatio` of the shape's area: removing it changes the shape little (a finger, a jag of the outline); or
  * - it neither reaches out from B nor sticks out of the body:
  *   - reach: the largest distance from B to T or to any of its axis points is below `minBranchRatio · R`, R being
- *     half the local width at B (`vertexWidths`): the branch stays within the shape's local disc at B dilated a
- *     little, so it is a bump of the outline, not a part;
+ *     the radius of B's disc D (below; half the local width at B, `vertexWidths`, where B has no disc): the branch
+ *     stays within the shape's local disc at B dilated a little, so it is a bump of the outline, not a part;
  *   - protrusion: with D the disc of B's junction triangle (its circumcircle, Teddy's disc of the body where the
  *     limbs meet; `junctionDisc`) of radius r, the farthest that T or any of its axis points lies beyond D is
  *     below `minProtrusion · r`.
  *   The reach test alone misses a short limb on a wide body (a bunny's stubby feet reach 0.8–1.0 of the bound,
- *   and which of the two survives then turns on where the outline's samples fall), because R comes from the
- *   junction triangle's edges, which move with the samples. The disc moves with the shape (its radius changes by
- *   under 1 px when a sprite is scaled ×2): on the shared sprites such limbs stick out by 0.40 r or more, while
+ *   and which of the two survives then turns on where the outline's samples fall). The disc moves with the shape
+ *   (its radius changes by under 1 px when a sprite is scaled ×2), where half the junction triangle's mean edge,
+ *   the first R, moved with the samples; on the shared sprites such limbs stick out by 0.40 r or more, while
  *   bumps and the corners of round bodies stick out by 0.29 r at most, at ×1 and ×2 alike.
  * Significance is the smaller of the area score (areaFraction / minAreaRatio) and the larger of the reach score
  * (reach / (minBranchRatio · R)) and the protrusion score (protrusion / (minProtrusion · r)); below 1 prunes.
@@ -137,19 +137,19 @@ function significance(
   const by = p[2 * base + 1];
   let reach = 0;
   for (const v of path) reach = Math.max(reach, len(p[2 * v] - bx, p[2 * v + 1] - by));
-  const radius = axis.vertexWidths[base] / 2;
-  const reachScore = radius > 0 ? reach / (settings.minBranchRatio * radius) : Infinity;
-  if (!meshInfo) return reachScore;
+  const width = axis.vertexWidths[base] / 2;
+  if (!meshInfo) return width > 0 ? reach / (settings.minBranchRatio * width) : Infinity;
   let areaScore = Infinity;
   const area = sideArea(axis, meshInfo, base, path[1]);
   if (Number.isFinite(area) && meshInfo.areas.total > 0) areaScore = area / meshInfo.areas.total / settings.minAreaRatio;
   const tip = findLimbTip(axis, meshInfo.mesh, path, meshInfo.scratch);
   if (tip) reach = Math.max(reach, len(tip.x - bx, tip.y - by));
-  const tipReachScore = radius > 0 ? reach / (settings.minBranchRatio * radius) : Infinity;
-  // A branch that the area test or the reach test alone keeps or prunes needs no disc (costly: a scan of the outline).
-  if (areaScore < 1 || tipReachScore >= 1) return Math.min(areaScore, tipReachScore);
   const disc = junctionDisc(meshInfo.mesh, axis.vertexTriangles[base], outline);
-  if (!disc) return Math.min(areaScore, tipReachScore);
+  // R: the disc's radius, which moves with the shape, not with where the outline's samples fall (half the junction
+  // triangle's mean edge does: ladyBug_walk's head bump scored 1.03 at ×1 and 0.84 at ×2 against it).
+  const radius = disc ? disc.r : width;
+  const tipReachScore = radius > 0 ? reach / (settings.minBranchRatio * radius) : Infinity;
+  if (!disc || areaScore < 1 || tipReachScore >= 1) return Math.min(areaScore, tipReachScore);
   let protrusion = tip ? len(tip.x - disc.x, tip.y - disc.y) - disc.r : -Infinity;
   for (const v of path) protrusion = Math.max(protrusion, len(p[2 * v] - disc.x, p[2 * v + 1] - disc.y) - disc.r);
   const protrusionScore = protrusion / (settings.minProtrusion * disc.r);

@@ -13,7 +13,7 @@
 //   down below (2 px where nothing is said), `null` marking a known change in the count of joints (a twig on either
 //   side of a pruning threshold). Most of what is left is the skeleton's sensitivity to where the samples fall:
 //   resampling the ×1 outline itself with its samples shifted by a quarter or half an edge moves end joints as much
-//   (bunny1_stand 60 px, spikeMan_walk1 15 px, ladyBug_walk loses its antenna).
+//   (bunny1_stand 60 px, spikeMan_walk1 15 px).
 // - drawings (photos on paper, ink masks): translated twice, on a sheet of flat paper (the top-left pixel's colour)
 //   and on the paper mirrored across the edges (`translate(…, 'mirror')`). Their ink touches the picture's border,
 //   and what lies beyond it is unknown: the padded mask differs near those contacts (on flat paper the step from the
@@ -72,7 +72,10 @@ const looseSprites: Record<string, readonly [number | null, number | null]> = {
   // foot was pruned and the body's end joint tipped from the other foot to the body's centre at ×2: 62.0 px.
   bunny1_stand: [4, tight],
   flyMan_stand: [2.5, tight], // 2.04
-  ladyBug_walk: [null, null], // an antenna's reach score 1.03 at ×1, 0.98 at ×2: pruned at ×2
+  // The head's bump was an end at ×1 and not at ×2 (its reach score 1.03 against 0.84, R from the junction triangle's
+  // edges); against the junction disc it scores well below 1 at both: 2 ends. The dome's round back is a flat cap
+  // score, its end moves 6.82 px.
+  ladyBug_walk: [7, tight],
 };
 /** What the drawings meet (measured), ink masks, translate on flat and on mirrored paper. */
 const drawings: Record<string, Bounds> = {

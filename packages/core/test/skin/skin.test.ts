@@ -329,7 +329,9 @@ describe('computeSkinWeights + skinVertices on every shared character', () => {
         total += r.total;
         rho0 += c.weights.inner![k];
         const head = c.hierarchy.boneHead[k];
-        if (c.rig.skeleton.jointKinds[head] === JointKind.bend) rootBones.push([c, k]);
+        // A limb root: a bend joint that the limb's bone hangs from, below its branch point's connector (a bend
+        // joint at the hierarchy's root, in a skeleton without branch points, is no limb root).
+        if (c.rig.skeleton.jointKinds[head] === JointKind.bend && c.hierarchy.boneParent[k] >= 0) rootBones.push([c, k]);
         tear += Math.SQRT2 * pickBorderRadius(c, k, c.rig.skeleton.joints[2 * head], c.rig.skeleton.joints[2 * head + 1]);
       }
     }
