@@ -14,8 +14,8 @@ const maxLagFraction = 0.03;
  * The smooth try's deformation mesh, when the options name no density: twice as fine as `refineMesh`'s default
  * (density 2), up to about `smoothVertexBudget` vertices. Each blend band is the shortest whose linear triangles
  * fold nothing (`tuneBlendBands`); halving the triangles lets shorter bands pass, so more limbs follow their
- * bones: on the shared characters, tip regions taking at least half of a 90° turn go from 41 to 51 of 130 bones,
- * and the motion presets kept smooth from 16 to 24 of 64, all of them sprites (about 1,000 vertices at density 1,
+ * bones: on the shared characters, tip regions taking at least half of a 90° turn go from 41 to 51 of 128 bones,
+ * and the motion presets kept smooth from 16 to 22 of 64, all of them sprites (about 1,000 vertices at density 1,
  * 4,000 at 2). The drawings' bands are bounded by their seams, not by the triangles, and gain nothing: the budget
  * keeps their meshes, and the export's time, near the default (char1: 2,900 vertices at density 1).
  */

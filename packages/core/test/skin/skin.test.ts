@@ -302,7 +302,7 @@ describe('computeSkinWeights + skinVertices on every shared character', () => {
       lines.push(`${c.name} ${own}/${c.hierarchy.boneHead.length}`);
     }
     console.log(`follow at 90°: ${half} of ${bones} bones' tip regions take >= half the turn, mean share ${((100 * shares) / bones).toFixed(1)} %, limb vertices within 1 px of their bone ${((100 * near) / total).toFixed(1)} %; limb ends (hand, foot, head) taking >= half the turn of a bone above them: ${endHalf} of ${ends} bones (${lines.join(', ')})`);
-    // A floor at what is measured (41 of 130 bones, 49 ends): smooth skinning carries too few bones' tails yet
+    // A floor at what is measured (41 of 128 bones, 49 ends): smooth skinning carries too few bones' tails yet
     // (issue 4), and this keeps it from getting worse unseen.
     expect(half).toBeGreaterThanOrEqual(Math.floor(0.3 * bones));
     expect(endHalf).toBeGreaterThanOrEqual(Math.floor(0.35 * ends));
