@@ -42,9 +42,12 @@ export function estimateBorderColour(picture: Picture): BorderColour {
 }
 
 /**
- * The indices (row-major, `y * width + x`) of the pixels of the outermost ring, each once, in the order
- * `forEachBorderPixel` visits them: a flat array to loop over where a callback per pixel would cost more
- * than the work it does.
+ * The pixels of the picture's outermost ring, each once: a flat array to loop over (a callback per pixel
+ * would cost more than the work done per pixel). Order: the top and bottom rows column by column, then the
+ * left and right columns row by row.
+ * @param width Picture width, pixels (> 0).
+ * @param height Picture height, pixels (> 0).
+ * @returns Pixel indices, row-major (`y * width + x`).
  * @example borderPixels(4, 3).length // 10
  */
 export function borderPixels(width: number, height: number): Int32Array {
@@ -60,21 +63,6 @@ export function borderPixels(width: number, height: number): Int32Array {
     if (width > 1) ring[n++] = y * width + width - 1;
   }
   return ring;
-}
-
-/**
- * Calls `visit` once with the index (row-major, `y * width + x`) of each pixel of the outermost ring.
- * @example forEachBorderPixel(4, 3, (i) => ring.push(i)) // 10 pixels
- */
-export function forEachBorderPixel(width: number, height: number, visit: (i: number) => void): void {
-  for (let x = 0; x < width; x++) {
-    visit(x);
-    if (height > 1) visit((height - 1) * width + x);
-  }
-  for (let y = 1; y < height - 1; y++) {
-    visit(y * width);
-    if (width > 1) visit(y * width + width - 1);
-  }
 }
 
 function histogramMedian(hist: Uint32Array): number {
