@@ -39,11 +39,13 @@ export interface PruneMesh {
  *   - protrusion: with D the disc of B's junction triangle (its circumcircle, Teddy's disc of the body where the
  *     limbs meet; `junctionDisc`) of radius r, the farthest that T or any of its axis points lies beyond D is
  *     below `minProtrusion · r`.
- *   The reach test alone misses a short limb on a wide body (a bunny's stubby feet reach 0.8–1.0 of the bound,
- *   and which of the two survives then turns on where the outline's samples fall). The disc moves with the shape
- *   (its radius changes by under 1 px when a sprite is scaled ×2), where half the junction triangle's mean edge,
- *   the first R, moved with the samples; on the shared sprites such limbs stick out by 0.40 r or more, while
- *   bumps and the corners of round bodies stick out by 0.29 r at most, at ×1 and ×2 alike.
+ *   The reach test alone misses a short limb on a wide body: bunny1_stand's stubby feet reach 0.46–0.74 of the
+ *   bound (and its ears 0.82–0.84, both kept by protrusion, 1.15–3.05). R is the disc's radius because the disc
+ *   moves with the shape (its radius changes by under 1 px when a sprite is scaled ×2); half the junction
+ *   triangle's mean edge, the R used first, moved with the outline's samples (the feet scored 0.81–1.02 against
+ *   it, and which foot survived, or whether ladyBug_walk's head bump did, turned on the scale). On the shared
+ *   sprites real limbs stick out by 0.40 r or more, while bumps and the corners of round bodies stick out by
+ *   0.29 r at most, at ×1 and ×2 alike.
  * Significance is the smaller of the area score (areaFraction / minAreaRatio) and the larger of the reach score
  * (reach / (minBranchRatio · R)) and the protrusion score (protrusion / (minProtrusion · r)); below 1 prunes.
  * Pruning never takes a branch point below degree 2, so a limb is never removed whole because of its own twigs:
