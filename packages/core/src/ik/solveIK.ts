@@ -36,7 +36,9 @@ export interface IKResult {
  * A target beyond the chain's reach (distance from the base ≥ the sum of the bone lengths) is solved
  * directly: the chain straight, pointing at the target (then limits, if any, clamp it and CCD refines).
  * Otherwise CCD sweeps from the last bone to the first, turning each about its head so the end points at
- * the target, until within `tolerance` or `iterations` sweeps.
+ * the target, until within `tolerance` or `iterations` sweeps; where a sweep gains less than half a percent
+ * (CCD crawls on a nearly straight or folded chain: a reachable target of char3's arm was still 0.5 px away
+ * after 200 sweeps), damped least squares on the whole chain finishes the solve (`polish`, up to 50 steps).
  * @param hierarchy From `buildBoneHierarchy`.
  * @param restJoints Rest joint positions `[x0, y0, ...]`, image pixels (origin top-left, y down).
  * @param pose The current pose (angles per bone, radians, positive = clockwise on screen); not modified.
@@ -74,15 +76,81 @@ export function solveIK(
     if (!limits) return { pose: current(), chain, error: distanceTo(posed, endJoint, targetX, targetY) };
   }
   const points = new Float64Array(2 * (chain.length + 1));
-  for (let sweep = 0; sweep < iterations; sweep++) {
-    if (distanceTo(posed, endJoint, targetX, targetY) <= tolerance) break;
+  let error = distanceTo(posed, endJoint, targetX, targetY);
+  for (let sweep = 0; sweep < iterations && error > tolerance; sweep++) {
     // Chain joints in posed space: points[i] is bone i's head, the last the end joint.
     for (let i = 0; i < chain.length; i++) copyJoint(posed, hierarchy.boneHead[chain[i]], points, i);
     copyJoint(posed, endJoint, points, chain.length);
     for (let i = chain.length - 1; i >= 0; i--) ccdStep(points, i, chain, angles, limits, targetX, targetY);
     posed = poseSkeleton(hierarchy, restJoints, current()).joints;
+    const before = error;
+    error = distanceTo(posed, endJoint, targetX, targetY);
+    // CCD crawls where the chain is nearly straight or folded (each bone's turn undoes the last one's): from
+    // there, damped least squares on the whole chain at once converges in a few steps.
+    if (error > tolerance && before - error < STALL * before) break;
   }
-  return { pose: current(), chain, error: distanceTo(posed, endJoint, targetX, targetY) };
+  if (error > tolerance) error = polish(hierarchy, restJoints, current, angles, chain, endJoint, limits, targetX, targetY, tolerance, error);
+  return { pose: current(), chain, error };
+}
+
+/** A CCD sweep that gains less than this fraction of the remaining distance hands over to `polish`. */
+const STALL = 0.005;
+/** Most damped least-squares steps of `polish`. */
+const POLISH_STEPS = 50;
+
+/**
+ * Damped least squares (Levenberg–Marquardt on the chain's angles): each step moves every chain bone at once,
+ * Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ (target − end), J the 2 × n Jacobian of the end joint (for bone i about its posed head
+ * h_i: (−(e_y − h_y), e_x − h_x), pixels per radian), λ a hundredth of the chain's reach (damping where the chain
+ * is straight). Limits clamp each step. Keeps the best pose met; returns its distance to the target, pixels.
+ */
+function polish(
+  hierarchy: BoneHierarchy,
+  restJoints: Float64Array,
+  current: () => SkeletonPose,
+  angles: Float64Array,
+  chain: Uint32Array,
+  endJoint: number,
+  limits: Float64Array | undefined,
+  tx: number,
+  ty: number,
+  tolerance: number,
+  start: number,
+): number {
+  const best = Float64Array.from(angles);
+  let bestError = start;
+  const jx = new Float64Array(chain.length);
+  const jy = new Float64Array(chain.length);
+  let posed = poseSkeleton(hierarchy, restJoints, current()).joints;
+  let reach = 0;
+  for (const k of chain) reach += distanceTo(restJoints, hierarchy.boneHead[k], restJoints[2 * hierarchy.boneTail[k]], restJoints[2 * hierarchy.boneTail[k] + 1]);
+  const damping = (0.01 * reach) ** 2;
+  for (let step = 0; step < POLISH_STEPS && bestError > tolerance; step++) {
+    const [ex, ey] = [posed[2 * endJoint], posed[2 * endJoint + 1]];
+    let [a11, a12, a22] = [damping, 0, damping];
+    for (let i = 0; i < chain.length; i++) {
+      const h = hierarchy.boneHead[chain[i]];
+      jx[i] = -(ey - posed[2 * h + 1]);
+      jy[i] = ex - posed[2 * h];
+      a11 += jx[i] * jx[i];
+      a12 += jx[i] * jy[i];
+      a22 += jy[i] * jy[i];
+    }
+    const det = a11 * a22 - a12 * a12;
+    if (!(det > 0)) break;
+    const [rx, ry] = [tx - ex, ty - ey];
+    const wx = (a22 * rx - a12 * ry) / det;
+    const wy = (a11 * ry - a12 * rx) / det;
+    for (let i = 0; i < chain.length; i++) angles[chain[i]] = clamp(angles[chain[i]] + jx[i] * wx + jy[i] * wy, limits, chain[i]);
+    posed = poseSkeleton(hierarchy, restJoints, current()).joints;
+    const error = distanceTo(posed, endJoint, tx, ty);
+    if (error < bestError) {
+      bestError = error;
+      best.set(angles);
+    }
+  }
+  angles.set(best);
+  return bestError;
 }
 
 /** Turns chain bone i about its head so the end points at the target (within limits), carrying the points below. */

@@ -37,6 +37,23 @@ describe('solveIK (CCD) on the drawings', () => {
     }
   });
 
+  // Named after a bug: CCD crawled on char3's arm, still 0.50000000000008 px from this reachable target after its 200
+  // sweeps (the property below found it on a fresh clone); damped least squares now finishes the solve.
+  it('reaches the target where CCD alone crawled (char3, property counterexample seed -461902046)', () => {
+    const c = characters[1];
+    const end = ends(c)[(1298004105 >> 1) % ends(c).length];
+    const chain = limbChain(c.hierarchy, end);
+    const angles = new Float64Array(c.hierarchy.boneHead.length);
+    [0.47883106619783405, 0, 0.6810122186314823].forEach((turn, i) => (angles[chain[i]] = turn));
+    const goal = poseSkeleton(c.hierarchy, c.rig.skeleton.joints, { angles }).joints;
+    const zero = { angles: new Float64Array(angles.length) };
+    const { pose, error } = solveIK(c.hierarchy, c.rig.skeleton.joints, zero, end, goal[2 * end], goal[2 * end + 1]);
+    const posed = poseSkeleton(c.hierarchy, c.rig.skeleton.joints, pose).joints;
+    expect(chain.length).toBe(3);
+    expect(Math.hypot(posed[2 * end] - goal[2 * end], posed[2 * end + 1] - goal[2 * end + 1])).toBeLessThanOrEqual(0.05);
+    expect(error).toBeLessThanOrEqual(0.05);
+  });
+
   it('property: a reachable target (the end of a random pose of its chain) is reached within 0.5 px', () => {
     fc.assert(
       fc.property(fc.nat(), fc.array(fc.double({ min: -1.2, max: 1.2, noNaN: true }), { minLength: 8, maxLength: 8 }), (pick, turns) => {
