@@ -3,9 +3,10 @@
 // at three scales. Expected: an end joint within its radius (+3 px) of every limb's tip, and at most one end joint
 // more, inside the body (a round body left with two limbs is a part of its own: the third branch at its junction).
 // Every creature of the fixed seed passes; a failure prints the creature, so that it can be replayed. Known weak
-// cases, found with limbs at fully random angles (at least 52° apart; 5 of 408 failed there): a limb 2.7 widths long
-// and 12 px wide on a body 130 px wide ends at the body's centre (the end cap search walks back into the body),
-// and a small body with two limbs can get two end joints 5–10 px apart.
+// case, found with limbs at fully random angles (at least 52° apart): 2 of 408 failed there, each a body with two
+// limbs, one of them short and thin (2.7 widths long, 12–14 px wide, on a body 120–134 px wide), whose end joint
+// lands at the body's centre (the end cap search walks back into the body). Before pruning measured reach against
+// the junction's disc, 3 more failed: small bodies with two end joints 5–10 px apart.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { buildRig } from '../../src/pipeline/buildRig.ts';
