@@ -97,9 +97,9 @@ describe('the newcomer’s path', () => {
   });
 
   it('hover shows the region a click moves; a drag turns the limb; the pose stays; undo and redo', async () => {
-    // The paper's rigid region mode (the editor's default is now smooth skinning, tested in deform.e2e.ts):
-    // core's smooth weights leave a forearm's tip almost still on char1 (see the report), so this walk, which
-    // asserts the paper's behaviour pixel by pixel, runs in "Rigid (paper)".
+    // The paper's rigid region mode, the editor's default (smooth skinning is tested in deform.e2e.ts: core's
+    // smooth weights leave a forearm's tip almost still on char1, see the report), so this walk, which asserts the
+    // paper's behaviour pixel by pixel, runs in "Rigid (paper)".
     await page.evaluate(() => window.__hone.setDeformMode('rigid'));
     const { tip, other, at, far } = await limb(true);
     const c = await toClient(at);

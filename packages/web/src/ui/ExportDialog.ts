@@ -108,7 +108,7 @@ export class ExportDialog {
     $('export-bar').style.width = '0%';
     $('export-stage').textContent = 'Starting…';
     const job = startExport(
-      { format, bitmap: copy, full, fullWidth: s.picture.width, fullHeight: s.picture.height, detail: s.detail, root: s.rootJoint, limits: s.limits, animation: a, size, background, name },
+      { format, bitmap: copy, full, fullWidth: s.picture.width, fullHeight: s.picture.height, detail: s.detail, root: s.rootJoint, limits: s.limits, deformation: this.editor.deformMode, animation: a, size, background, name },
       (done, total, stage) => {
         this.progress = { done, total };
         $('export-bar').style.width = `${Math.round((100 * done) / Math.max(1, total))}%`;

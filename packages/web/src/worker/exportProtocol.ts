@@ -22,6 +22,12 @@ export interface ExportRequest {
   readonly detail: number;
   /** The hierarchy's root joint (undefined: core's default), as in the editor. */
   readonly root?: number;
+  /**
+   * The editor's deformation mode, so that the export shows what the preview shows: `rigid`, the paper's rigid
+   * parts; `smooth` (or absent), smooth skinning unless it folds a triangle or a limb lags (`chooseDeformation`:
+   * then rigid parts, and the result's note says why).
+   */
+  readonly deformation?: 'smooth' | 'rigid';
   readonly animation: Animation;
   /** Output frame size in pixels; absent: fitted to the character (longest side 512). */
   readonly size?: { readonly width: number; readonly height: number };

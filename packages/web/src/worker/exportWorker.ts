@@ -34,11 +34,14 @@ self.onmessage = async (event: MessageEvent<ExportRequest>) => {
 async function runExport(req: ExportRequest): Promise<{ files: ExportFile[]; note?: string }> {
   post({ type: 'progress', done: 0, total: 1, stage: 'Building the puppet' });
   const { rig, picture, mask, animation, radius } = fullSizeRig(req);
-  const chosen = chooseDeformation(rig, animation, { ...(req.root !== undefined ? { root: req.root } : {}), ...(req.limits ? { limits: req.limits } : {}) });
+  const rigid = req.deformation === 'rigid';
+  const chosen = chooseDeformation(rig, animation, { ...(req.root !== undefined ? { root: req.root } : {}), ...(req.limits ? { limits: req.limits } : {}), ...(rigid ? { deformation: 'rigid' as const } : {}) });
+  // Rigid parts asked for are what the preview showed: nothing to explain.
+  const note = rigid ? undefined : chosen.reason;
   const texture = cutoutTexture(picture, mask, radius);
   if (req.format === 'gltf') {
     const glb = await encodeGlb(chosen.puppet, animation, encodePng(texture), { width: picture.width, height: picture.height });
-    return { files: [{ name: `${req.name}.glb`, type: 'model/gltf-binary', bytes: glb }], note: chosen.reason };
+    return { files: [{ name: `${req.name}.glb`, type: 'model/gltf-binary', bytes: glb }], note };
   }
   const layout = fitLayout(chosen.frames.bounds, req.size ?? {});
   const background = req.background === 'transparent' ? 'transparent' : ([...req.background] as [number, number, number]);
@@ -49,7 +52,7 @@ async function runExport(req: ExportRequest): Promise<{ files: ExportFile[]; not
     post({ type: 'progress', done: i + 1, total: count, stage: 'Rendering frames' });
   }
   post({ type: 'progress', done: count, total: count, stage: 'Encoding' });
-  return { files: encode(req, frames, animation), note: chosen.reason };
+  return { files: encode(req, frames, animation), note };
 }
 
 function encode(req: ExportRequest, frames: Picture[], animation: Animation): ExportFile[] {
