@@ -5,7 +5,7 @@ import { foldedTriangles } from './foldedTriangles.ts';
 import { posedFrames, type PosedFrames } from './posedFrames.ts';
 import { skinLag } from './skinLag.ts';
 import { pointsBounds } from '../math/pointsBounds.ts';
-import { meshSpacing } from '../refine/meshSpacing.ts';
+import { estimateRefinedVertices } from '../refine/estimateRefinedVertices.ts';
 
 /** Largest lag of a limb end behind its bone (`skinLag`) kept with smooth skinning, as a fraction of the character's size. */
 const maxLagFraction = 0.03;
@@ -23,10 +23,8 @@ const smoothVertexBudget = 4500;
 
 /** The density `chooseDeformation` refines the smooth try's mesh at (see `smoothVertexBudget`), in [1, 2]. */
 function smoothDensity(cdt: TriMesh): number {
-  // refineMesh's vertex count at density d: the contour's vertices plus area / (0.866 h²), h = spacing at 1 / d.
-  const { spacing, area } = meshSpacing(cdt, 1);
   const contour = cdt.vertices.length >> 1;
-  const interior = spacing > 0 ? area / (0.866 * spacing * spacing) : 0;
+  const interior = estimateRefinedVertices(cdt, 1) - contour;
   if (!(interior > 0)) return 1;
   return Math.min(2, Math.max(1, Math.sqrt(Math.max(0, smoothVertexBudget - contour) / interior)));
 }

@@ -122,9 +122,7 @@ function polish(
   const jx = new Float64Array(chain.length);
   const jy = new Float64Array(chain.length);
   let posed = poseSkeleton(hierarchy, restJoints, current()).joints;
-  let reach = 0;
-  for (const k of chain) reach += distanceTo(restJoints, hierarchy.boneHead[k], restJoints[2 * hierarchy.boneTail[k]], restJoints[2 * hierarchy.boneTail[k] + 1]);
-  const damping = (0.01 * reach) ** 2;
+  const damping = (0.01 * chainLength(hierarchy, restJoints, chain)) ** 2;
   for (let step = 0; step < POLISH_STEPS && bestError > tolerance; step++) {
     const [ex, ey] = [posed[2 * endJoint], posed[2 * endJoint + 1]];
     let [a11, a12, a22] = [damping, 0, damping];
@@ -188,8 +186,7 @@ function straightIfUnreachable(
   ty: number,
 ): boolean {
   const { boneHead, boneTail } = hierarchy;
-  let length = 0;
-  for (const k of chain) length += Math.hypot(rest[2 * boneTail[k]] - rest[2 * boneHead[k]], rest[2 * boneTail[k] + 1] - rest[2 * boneHead[k] + 1]);
+  const length = chainLength(hierarchy, rest, chain);
   const bx = posed[2 * base];
   const by = posed[2 * base + 1];
   if (Math.hypot(tx - bx, ty - by) < length) return false;
@@ -202,6 +199,14 @@ function straightIfUnreachable(
   angles[first] = wrap(angles[first] + aim - posedDirection);
   for (let i = 1; i < chain.length; i++) angles[chain[i]] = wrap(restDirection(chain[i - 1]) - restDirection(chain[i]));
   return true;
+}
+
+/** The sum of the chain's rest bone lengths, pixels: how far its end can reach from its base. */
+function chainLength(hierarchy: BoneHierarchy, rest: Float64Array, chain: Uint32Array): number {
+  const { boneHead, boneTail } = hierarchy;
+  let length = 0;
+  for (const k of chain) length += Math.hypot(rest[2 * boneTail[k]] - rest[2 * boneHead[k]], rest[2 * boneTail[k] + 1] - rest[2 * boneHead[k] + 1]);
+  return length;
 }
 
 function clampChain(chain: Uint32Array, angles: Float64Array, limits: Float64Array | undefined): void {

@@ -5,6 +5,7 @@ import { interiorPoints, type InteriorPoints } from './interiorPoints.ts';
 import { triangulateSteiner } from './triangulateSteiner.ts';
 import { contourRings } from './contourRings.ts';
 import { meshSpacing } from './meshSpacing.ts';
+import { estimateRefinedVertices } from './estimateRefinedVertices.ts';
 
 /**
  * The mesh that deforms: a refined triangulation of the contour polygon, linked to the paper's contour CDT.
@@ -78,8 +79,8 @@ export function refineMesh(cdt: TriMesh, options: RefineOptions = {}): Deformati
   const n = cdt.vertices.length >> 1;
   if (n < 3 || cdt.triangles.length === 0) throw new HoneError('TRIANGULATION_FAILED', 'the contour CDT has no triangle to refine');
   const starts = contourRings(cdt);
-  const { spacing, area } = meshSpacing(cdt, density, starts);
-  const estimate = n + area / (0.866 * spacing * spacing);
+  const { spacing } = meshSpacing(cdt, density, starts);
+  const estimate = estimateRefinedVertices(cdt, density, starts);
   if (estimate > maxVertices) {
     throw new HoneError('BAD_ARGUMENT', `density ${density} would make about ${Math.round(estimate)} vertices; the limit is ${maxVertices}`);
   }

@@ -1,5 +1,5 @@
 import { refineMesh, type DeformationMesh } from '../../../core/src/refine/refineMesh.ts';
-import { meshSpacing } from '../../../core/src/refine/meshSpacing.ts';
+import { estimateRefinedVertices } from '../../../core/src/refine/estimateRefinedVertices.ts';
 import { buildBoneHierarchy, type BoneHierarchy } from '../../../core/src/hierarchy/buildBoneHierarchy.ts';
 import { computeSkinWeights, type SkinWeights } from '../../../core/src/skin/computeSkinWeights.ts';
 import { labelBoneRegions } from '../../../core/src/skin/labelBoneRegions.ts';
@@ -60,9 +60,8 @@ export function deformationOf(rig: RigData, root?: number): Deformation {
 /** The refined mesh at a density that gives about `targetVertices` vertices (never finer than core's default). */
 function refinedMesh(rig: RigData): DeformationMesh {
   const n = rig.mesh.vertices.length >> 1;
-  // refineMesh's own estimate at density 1: n + area / (0.866 h²), h = meshSpacing(…, 1); the count grows as density².
-  const { spacing, area } = meshSpacing(rig.mesh, 1);
-  const interiorAtOne = area / (0.866 * spacing * spacing);
+  // The interior count grows as density² (estimateRefinedVertices).
+  const interiorAtOne = estimateRefinedVertices(rig.mesh, 1) - n;
   const density = Math.min(1, Math.max(0.05, Math.sqrt(Math.max(1, targetVertices - n) / Math.max(1, interiorAtOne))));
   return refineMesh(rig.mesh, { density });
 }
