@@ -306,7 +306,7 @@ function nodePlacement({ axis, degree, settings, meshInfo }: NodeContext, path: 
       y = tip.y;
       triangle = tip.triangle;
     } else if (tip) {
-      const cap = placeEndJoint(axis, meshInfo.mesh, towardEnd, tip, meshInfo.scratch);
+      const cap = placeEndJoint(axis, meshInfo.mesh, towardEnd, tip, meshInfo.scratch, degree[towardEnd[0]] === 1);
       x = cap.x;
       y = cap.y;
       triangle = cap.triangle;

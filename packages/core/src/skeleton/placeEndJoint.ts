@@ -2,6 +2,7 @@ import type { ChordalAxis, TriMesh } from '../types.ts';
 import { findLimbTip, type LimbTip } from './findLimbTip.ts';
 import type { FloodScratch } from './floodTriangles.ts';
 import { placeBranchJoint } from './placeBranchJoint.ts';
+import { circumcircle, type Circle } from './circumcircle.ts';
 import { triangleContains } from '../pick/triangleContains.ts';
 
 /**
@@ -63,14 +64,17 @@ export interface EndJoint {
  * @param path Axis vertex ids of the terminal branch from its branch point (or other end) to the end.
  * @param tip The limb's tip and end direction (`findLimbTip` on the same path).
  * @param scratch Flood arrays sized to the mesh's triangle count (overwritten).
+ * @param fromEnd True when `path[0]` is an end too (a skeleton without branch points): the path's widest disc, when
+ *   it lies away from this end, then also bounds the joint's depth (`bodyCentre`). Default false.
  * @returns The joint's position and a triangle holding it; the axis end and the tip's side triangle when no
  *   candidate qualifies.
  * @example placeEndJoint(axis, mesh, [0, 5, 6, 7], tip, scratch) // { x: 44.1, y: 36.2, triangle: 17 }
  */
-export function placeEndJoint(axis: ChordalAxis, mesh: TriMesh, path: readonly number[], tip: LimbTip, scratch: FloodScratch): EndJoint {
+export function placeEndJoint(axis: ChordalAxis, mesh: TriMesh, path: readonly number[], tip: LimbTip, scratch: FloodScratch, fromEnd = false): EndJoint {
   const end = path[path.length - 1];
   const base = path[0];
-  const { dx, dy, back } = capDirection(axis, path, tip);
+  const body = fromEnd ? bodyCentre(axis, mesh, path, tip) : null;
+  const { dx, dy, back } = capDirection(axis, path, tip, body ? body.index : 0);
   const count = limbEnd(axis, mesh, path, back, scratch);
   const baseX = axis.vertices[2 * base];
   const baseY = axis.vertices[2 * base + 1];
@@ -78,6 +82,7 @@ export function placeEndJoint(axis: ChordalAxis, mesh: TriMesh, path: readonly n
   const best: Best = { x: axis.vertices[2 * end], y: axis.vertices[2 * end + 1], triangle: tip.sideTriangle, score: -Infinity };
   const consider = (x: number, y: number, triangle: number) => {
     if (Math.hypot(x - baseX, y - baseY) < closest) return;
+    if (body && Math.hypot(x - body.x, y - body.y) < body.closest) return;
     const score = x * dx + y * dy + (1 + capWeight) * clearance(mesh.vertices, x, y);
     if (score > best.score) Object.assign(best, { x, y, triangle, score });
   };
@@ -102,6 +107,50 @@ export function placeEndJoint(axis: ChordalAxis, mesh: TriMesh, path: readonly n
     if (best.score <= previous) break;
   }
   return { x: best.x, y: best.y, triangle: best.triangle };
+}
+
+/**
+ * For an end-to-end path (no branch point to measure depth from): the centre of the shape's largest disc (its body)
+ * when a limb sticks out of it towards this end, with the least distance from it that the joint keeps
+ * ((1 − `maxDepth`) of the distance to the tip, as from a branch point), and the index in `path` of the path point
+ * nearest it; null when that disc is this end's own cap, or the path does not pass through it.
+ *
+ * Why: the cap score favours big discs (a head's centre over a tuft on its rim), and where a short thin limb
+ * leaves a big round body, the cap search walks back into the body (its widths grow, so two widths reach far),
+ * and the body's centre outscores the limb's own cap: the end joint then sat at the body's centre. From a branch
+ * point, `maxDepth` keeps the joint on the limb's side; with two ends only, the other end is no such guard, the
+ * body's centre lying half way. The largest disc (the largest circumcircle of a mesh triangle that holds its own
+ * centre: an empty circle inside the shape) is the body when the tip sticks out of it by more than the limb's width
+ * where the path leaves the disc (a limb); otherwise it is this end's own cap (a dome, a snowman's lower ball, a
+ * lollipop's head). Not the path's widest point: between two limbs close together the path cuts across the body,
+ * well off its centre. A uniform bar never pushes a joint off its cap: the tip then lies over 3r from the disc's
+ * centre, and the cap's centre, r from the tip, over half way.
+ */
+function bodyCentre(axis: ChordalAxis, mesh: TriMesh, path: readonly number[], tip: LimbTip): { x: number; y: number; closest: number; index: number } | null {
+  let body: Circle | null = null;
+  for (let t = 0; t < mesh.triangles.length / 3; t++) {
+    const circle = circumcircle(mesh, t);
+    if (circle && (!body || circle.r > body.r) && triangleContains(mesh.vertices, mesh.triangles, t, circle.x, circle.y)) body = circle;
+  }
+  if (!body) return null;
+  const p = axis.vertices;
+  const { x, y, r: radius } = body;
+  let index = -1;
+  let nearest = radius;
+  for (let i = 0; i < path.length; i++) {
+    const d = Math.hypot(p[2 * path[i]] - x, p[2 * path[i] + 1] - y);
+    if (d < nearest) {
+      nearest = d;
+      index = i;
+    }
+  }
+  if (index < 0) return null;
+  let exit = index + 1;
+  while (exit < path.length && Math.hypot(p[2 * path[exit]] - x, p[2 * path[exit] + 1] - y) <= radius) exit++;
+  if (exit >= path.length) return null;
+  const limbWidth = 2 * clearance(mesh.vertices, p[2 * path[exit]], p[2 * path[exit] + 1]);
+  const reach = Math.hypot(tip.x - x, tip.y - y);
+  return reach - radius > limbWidth ? { x, y, closest: (1 - maxDepth) * reach, index } : null;
 }
 
 /**
@@ -147,15 +196,15 @@ interface Best {
  * The limb's direction at its end: from the path point `capLength` local widths back to the end, the width being the
  * largest met on the way back (the end's own chord can be a narrow twig in a round cap, e.g. a spur to a disc
  * head's rim, whose direction says nothing); the tip's direction when the path gives none. `back` is the index
- * of that path point.
+ * of that path point, never before `first` (the body a limb hangs from, `bodyCentre`: beyond it the path is another limb).
  */
-function capDirection(axis: ChordalAxis, path: readonly number[], tip: LimbTip): { dx: number; dy: number; back: number } {
+function capDirection(axis: ChordalAxis, path: readonly number[], tip: LimbTip, first: number): { dx: number; dy: number; back: number } {
   const p = axis.vertices;
   const end = path[path.length - 1];
   let reach = axis.vertexWidths[end];
   let arc = 0;
   let i = path.length - 1;
-  while (i > 0 && arc < capLength * reach) {
+  while (i > first && arc < capLength * reach) {
     arc += Math.hypot(p[2 * path[i]] - p[2 * path[i - 1]], p[2 * path[i] + 1] - p[2 * path[i - 1] + 1]);
     i--;
     reach = Math.max(reach, axis.vertexWidths[path[i]]);

@@ -2,11 +2,12 @@
 // limbs (each two capsules, bent at the middle, 2.5–6 widths long, 12–32 px wide), limbs at least 40° apart, painted
 // at three scales. Expected: an end joint within its radius (+3 px) of every limb's tip, and at most one end joint
 // more, inside the body (a round body left with two limbs is a part of its own: the third branch at its junction).
-// Every creature of the fixed seed passes; a failure prints the creature, so that it can be replayed. Known weak
-// case, found with limbs at fully random angles (at least 52° apart): 2 of 408 failed there, each a body with two
-// limbs, one of them short and thin (2.7 widths long, 12–14 px wide, on a body 120–134 px wide), whose end joint
-// lands at the body's centre (the end cap search walks back into the body). Before pruning measured reach against
-// the junction's disc, 3 more failed: small bodies with two end joints 5–10 px apart.
+// Every creature of the fixed seed passes; a failure prints the creature, so that it can be replayed.
+// Bug found with limbs at fully random angles: a body with two limbs, one short and thin (2.5–2.7 widths long, 12–14
+// px wide, on a body 120–134 px wide), had its end joint at the body's centre: with no branch point, the end cap
+// search walked back into the body and its big disc outscored the limb's cap (49 of 360 such creatures, before
+// `placeEndJoint` measured depth from the body's disc on end-to-end paths). Before pruning measured reach against
+// the junction's disc, small bodies also got two end joints 5–10 px apart.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { buildRig } from '../../src/pipeline/buildRig.ts';
@@ -78,6 +79,41 @@ describe('one end per limb on random creatures (none tuned on)', () => {
         { numRuns: runs, seed: 2026 },
       );
       console.log(`creatures at scale ${scale}: ${runs - failures.length} of ${runs} right${failures.map((f) => `\n  ${f}`).join('')}`);
+      expect(failures).toEqual([]);
+    }, 120_000);
+  }
+
+  // The bug above, as its own property: two limbs on a big round body, one short and thin, at scales 1 and 2.
+  const twoLimbs = fc.record({
+    body: fc.integer({ min: 50, max: 70 }),
+    start: fc.integer({ min: 0, max: 359 }),
+    apart: fc.integer({ min: 60, max: 180 }),
+    thin: fc.record({ r: fc.integer({ min: 5, max: 8 }), length: fc.integer({ min: 23, max: 32 }), bend: fc.integer({ min: -6, max: 6 }) }),
+    other: fc.record({ r: fc.integer({ min: 8, max: 16 }), length: fc.integer({ min: 25, max: 60 }), bend: fc.integer({ min: -10, max: 10 }) }),
+  });
+  for (const scale of [1, 2]) {
+    it(`scale ${scale}: a short thin limb on a big body with one other limb gets its own end joint, not the body's centre (40 creatures)`, () => {
+      const failures: string[] = [];
+      fc.assert(
+        fc.property(twoLimbs, (spec) => {
+          const limbs: Limb[] = [
+            { angle: spec.start, r: spec.thin.r, length: spec.thin.length / 10, bend: spec.thin.bend / 10 },
+            { angle: spec.start + spec.apart, r: spec.other.r, length: spec.other.length / 10, bend: spec.other.bend / 10 },
+          ];
+          const { picture, tips, centre, radius } = paint(spec.body, limbs, scale);
+          const { joints, jointKinds } = buildRig(picture).skeleton;
+          const ends: [number, number][] = [];
+          for (let j = 0; j < jointKinds.length; j++) if (jointKinds[j] === JointKind.end) ends.push([joints[2 * j], joints[2 * j + 1]]);
+          // As above: limbs close together make the body a part of its own (one more end, inside it).
+          const near = ([u, v]: [number, number], [x, y, r]: [number, number, number]) => Math.hypot(u - x, v - y) <= r + 3;
+          const extra = ends.filter((end) => !tips.some((tip) => near(end, tip)));
+          const ok = tips.every((tip) => ends.some((end) => near(end, tip))) && extra.length <= 1 && extra.every(([u, v]) => Math.hypot(u - centre, v - centre) < radius);
+          if (!ok) failures.push(`${JSON.stringify({ body: spec.body, limbs })}: ends ${JSON.stringify(ends.map(([u, v]) => [Math.round(u), Math.round(v)]))}`);
+          return true;
+        }),
+        { numRuns: 40, seed: 2027 },
+      );
+      console.log(`two-limb creatures at scale ${scale}: ${40 - failures.length} of 40 right${failures.map((f) => `\n  ${f}`).join('')}`);
       expect(failures).toEqual([]);
     }, 120_000);
   }
