@@ -64,8 +64,8 @@ export interface EndJoint {
  * @param path Axis vertex ids of the terminal branch from its branch point (or other end) to the end.
  * @param tip The limb's tip and end direction (`findLimbTip` on the same path).
  * @param scratch Flood arrays sized to the mesh's triangle count (overwritten).
- * @param fromEnd True when `path[0]` is an end too (a skeleton without branch points): the path's widest disc, when
- *   it lies away from this end, then also bounds the joint's depth (`bodyCentre`). Default false.
+ * @param fromEnd True when `path[0]` is an end too (a skeleton without branch points): the shape's largest disc, when
+ *   a limb sticks out of it towards this end, then also bounds the joint's depth (`bodyCentre`). Default false.
  * @returns The joint's position and a triangle holding it; the axis end and the tip's side triangle when no
  *   candidate qualifies.
  * @example placeEndJoint(axis, mesh, [0, 5, 6, 7], tip, scratch) // { x: 44.1, y: 36.2, triangle: 17 }
@@ -120,7 +120,7 @@ export function placeEndJoint(axis: ChordalAxis, mesh: TriMesh, path: readonly n
  * and the body's centre outscores the limb's own cap: the end joint then sat at the body's centre. From a branch
  * point, `maxDepth` keeps the joint on the limb's side; with two ends only, the other end is no such guard, the
  * body's centre lying half way. The largest disc (the largest circumcircle of a mesh triangle that holds its own
- * centre: an empty circle inside the shape) is the body when the tip sticks out of it by more than the limb's width
+ * centre: a circle inside the shape that no outline point visible from the triangle enters) is the body when the tip sticks out of it by more than the limb's width
  * where the path leaves the disc (a limb); otherwise it is this end's own cap (a dome, a snowman's lower ball, a
  * lollipop's head). Not the path's widest point: between two limbs close together the path cuts across the body,
  * well off its centre. A uniform bar never pushes a joint off its cap: the tip then lies over 3r from the disc's
