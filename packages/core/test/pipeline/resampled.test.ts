@@ -14,6 +14,7 @@ import sharp from 'sharp';
 import { buildRig, type Rig } from '../../src/pipeline/buildRig.ts';
 import { JointKind, type Picture } from '../../src/types.ts';
 import { kenneyNames, kenneyPath, loadPicture } from '../helpers/loadPicture.ts';
+import { jointsOfKind, worstMatch } from '../skeleton/synthetic.ts';
 
 const branchBound = 2;
 const endBound = 2;
@@ -36,16 +37,7 @@ async function enlarge(picture: Picture, factor: number): Promise<Picture> {
 
 /** Joints of one kind mapped back to the original's pixels (factors fx, fy of the enlarged picture). */
 function jointsOf(rig: Rig, kind: JointKind, fx = 1, fy = 1): [number, number][] {
-  const { joints, jointKinds } = rig.skeleton;
-  const out: [number, number][] = [];
-  for (let j = 0; j < jointKinds.length; j++) if (jointKinds[j] === kind) out.push([(joints[2 * j] + 0.5) / fx - 0.5, (joints[2 * j + 1] + 0.5) / fy - 0.5]);
-  return out;
-}
-
-/** The symmetric Hausdorff distance between two point sets. */
-function hausdorff(a: readonly [number, number][], b: readonly [number, number][]): number {
-  const oneWay = (p: readonly [number, number][], q: readonly [number, number][]) => Math.max(0, ...p.map(([x, y]) => Math.min(...q.map(([u, v]) => Math.hypot(u - x, v - y)))));
-  return Math.max(oneWay(a, b), oneWay(b, a));
+  return jointsOfKind(rig.skeleton, kind).map(([x, y]) => [(x + 0.5) / fx - 0.5, (y + 0.5) / fy - 0.5]);
 }
 
 describe('the skeleton follows a resampled enlargement (lanczos3)', () => {
@@ -63,7 +55,7 @@ describe('the skeleton follows a resampled enlargement (lanczos3)', () => {
           const was = jointsOf(before, kind);
           const now = jointsOf(after, kind, fx, fy);
           expect(now.length, `${key}: count of kind ${kind}`).toBe(was.length);
-          const distance = hausdorff(was, now);
+          const distance = Math.max(worstMatch(was, now), worstMatch(now, was));
           figures.push(`×${factor} ${kind === JointKind.end ? 'ends' : 'branches'} ${distance.toFixed(2)} px`);
           expect(distance, `${key}: joints of kind ${kind}`).toBeLessThanOrEqual(bound);
         }

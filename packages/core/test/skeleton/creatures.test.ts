@@ -91,8 +91,9 @@ describe('one end per limb on random creatures (none tuned on)', () => {
     thin: fc.record({ r: fc.integer({ min: 5, max: 8 }), length: fc.integer({ min: 23, max: 32 }), bend: fc.integer({ min: -6, max: 6 }) }),
     other: fc.record({ r: fc.integer({ min: 8, max: 16 }), length: fc.integer({ min: 25, max: 60 }), bend: fc.integer({ min: -10, max: 10 }) }),
   });
+  const twoLimbRuns = 40;
   for (const scale of [1, 2]) {
-    it(`scale ${scale}: a short thin limb on a big body with one other limb gets its own end joint, not the body's centre (40 creatures)`, () => {
+    it(`scale ${scale}: a short thin limb on a big body with one other limb gets its own end joint, not the body's centre (${twoLimbRuns} creatures)`, () => {
       const failures: string[] = [];
       fc.assert(
         fc.property(twoLimbs, (spec) => {
@@ -111,9 +112,9 @@ describe('one end per limb on random creatures (none tuned on)', () => {
           if (!ok) failures.push(`${JSON.stringify({ body: spec.body, limbs })}: ends ${JSON.stringify(ends.map(([u, v]) => [Math.round(u), Math.round(v)]))}`);
           return true;
         }),
-        { numRuns: 40, seed: 2027 },
+        { numRuns: twoLimbRuns, seed: 2027 },
       );
-      console.log(`two-limb creatures at scale ${scale}: ${40 - failures.length} of 40 right${failures.map((f) => `\n  ${f}`).join('')}`);
+      console.log(`two-limb creatures at scale ${scale}: ${twoLimbRuns - failures.length} of ${twoLimbRuns} right${failures.map((f) => `\n  ${f}`).join('')}`);
       expect(failures).toEqual([]);
     }, 120_000);
   }

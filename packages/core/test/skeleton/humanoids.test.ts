@@ -9,6 +9,7 @@ import fc from 'fast-check';
 import { buildRig } from '../../src/pipeline/buildRig.ts';
 import { JointKind } from '../../src/types.ts';
 import { paintShapes, type Capsule } from '../helpers/paintShapes.ts';
+import { segmentDistance } from '../../src/cuts/segmentDistance.ts';
 
 const limb = fc.record({ r: fc.integer({ min: 7, max: 16 }), first: fc.integer({ min: 50, max: 90 }), second: fc.integer({ min: 45, max: 90 }), turn: fc.integer({ min: -60, max: 60 }), bend: fc.integer({ min: -80, max: 80 }) });
 const person = fc.record({
@@ -50,13 +51,6 @@ function paint(p: Person, s: number) {
   return { picture: paintShapes({ width: 500 * s, height: 520 * s, capsules }), capsules, limbs, ends, size: [500 * s, 520 * s] };
 }
 
-/** Distance from (x, y) to a capsule's segment, minus its radius (< 0 inside). */
-function toCapsule([x1, y1, x2, y2, r]: Capsule, x: number, y: number): number {
-  const [dx, dy] = [x2 - x1, y2 - y1];
-  const t = dx || dy ? Math.max(0, Math.min(1, ((x - x1) * dx + (y - y1) * dy) / (dx * dx + dy * dy))) : 0;
-  return Math.hypot(x - x1 - t * dx, y - y1 - t * dy) - r;
-}
-
 /**
  * True when a limb comes within 3 px of another shape (its upper segment: of another limb or the head; its lower:
  * of anything but its own upper segment), or leaves the picture.
@@ -70,7 +64,7 @@ function touches(painted: ReturnType<typeof paint>, s: number): boolean {
       for (let t = 0; t <= 1; t += 0.05) {
         const [x, y] = [segment[0] + t * (segment[2] - segment[0]), segment[1] + t * (segment[3] - segment[1])];
         if (x < segment[4] || y < segment[4] || x > size[0] - segment[4] || y > size[1] - segment[4]) return true;
-        if (others.some((o) => toCapsule(o, x, y) < segment[4] + 3 * s)) return true;
+        if (others.some((o) => segmentDistance(x, y, o[0], o[1], o[2], o[3]) - o[4] < segment[4] + 3 * s)) return true;
       }
       return false;
     });

@@ -9,6 +9,7 @@ import fc from 'fast-check';
 import { buildRig } from '../../src/pipeline/buildRig.ts';
 import { JointKind } from '../../src/types.ts';
 import { paintShapes, type Capsule } from '../helpers/paintShapes.ts';
+import { segmentDistance } from '../../src/cuts/segmentDistance.ts';
 
 /** Shape numbers in tenths or pixels at scale 1 (what a failure prints). */
 const animal = fc.record({
@@ -47,13 +48,6 @@ function paint(a: Animal, scale: number) {
   return { picture: paintShapes({ width: 520 * s, height: 400 * s, capsules }), parts };
 }
 
-/** Distance from (x, y) to the segment [x1, y1, x2, y2]. */
-function toSegment(x: number, y: number, [x1, y1, x2, y2]: readonly number[]): number {
-  const [dx, dy] = [x2 - x1, y2 - y1];
-  const t = dx || dy ? Math.max(0, Math.min(1, ((x - x1) * dx + (y - y1) * dy) / (dx * dx + dy * dy))) : 0;
-  return Math.hypot(x - (x1 + t * dx), y - (y1 + t * dy));
-}
-
 /** Legs that meet the front pair (a body too short for four legs) are no four-legged animal: skipped. */
 const fourLegs = (a: Animal) => -0.9 + (3 * a.legRadius) / a.bodyHalfLength + 0.1 + (4 * a.legRadius) / a.bodyHalfLength <= 0.9 - (3 * a.legRadius) / a.bodyHalfLength - 0.1;
 
@@ -70,7 +64,7 @@ describe('one end per limb on random four-legged animals (none tuned on)', () =>
           const { joints, jointKinds } = buildRig(picture).skeleton;
           const ends: [number, number][] = [];
           for (let j = 0; j < jointKinds.length; j++) if (jointKinds[j] === JointKind.end) ends.push([joints[2 * j], joints[2 * j + 1]]);
-          const missing = parts.filter((p) => !ends.some(([x, y]) => toSegment(x, y, p.segment) <= p.tolerance)).map((p) => p.name);
+          const missing = parts.filter((p) => !ends.some(([x, y]) => segmentDistance(x, y, ...p.segment) <= p.tolerance)).map((p) => p.name);
           if (ends.length !== parts.length || missing.length > 0) {
             failures.push(`${JSON.stringify(a)}: ${ends.length} ends ${JSON.stringify(ends.map(([x, y]) => [Math.round(x), Math.round(y)]))}${missing.length ? `, none in ${missing.join(', ')}` : ''}`);
           }
