@@ -6,6 +6,7 @@ import { outlineSegments, signedClearance } from '../math/outlineSegments.ts';
 import { areaBeyond } from './areaBeyond.ts';
 import { chordOfVertex } from './chordOfVertex.ts';
 import { findLimbTip, type FloodScratch } from './findLimbTip.ts';
+import { mergeFlatEnds } from './mergeFlatEnds.ts';
 
 /** The two thresholds of significance pruning (see `SkeletonOptions`). */
 export interface PruneSettings {
@@ -49,7 +50,9 @@ export interface PruneMesh {
  * Significance is the smaller of the area score (areaFraction / minAreaRatio) and the larger of the reach score
  * (reach / (minBranchRatio · R)) and the protrusion score (protrusion / (minProtrusion · r)); below 1 prunes.
  * Pruning never takes a branch point below degree 2, so a limb is never removed whole because of its own twigs:
- * of two twigs forking at a limb's tip the weaker goes, and the other then continues the limb.
+ * of two twigs forking at a limb's tip the weaker goes, and the other then continues the limb. Last, two twigs
+ * that are the corners of one straight end (a fan tail) are both removed and the limb ends at their fork
+ * (`mergeFlatEnds`).
  *
  * @param axis The chordal axis.
  * @param traced The branches (mutated: pruned and merged ones get `alive = false`, merged ones are appended).
@@ -111,6 +114,7 @@ export function pruneBranches(
     attach(merged.path[merged.path.length - 1], newId);
     consider(newId);
   }
+  if (meshInfo) mergeFlatEnds(axis, meshInfo.mesh, branches, incident, degree);
   return degree;
 }
 

@@ -62,7 +62,7 @@ export class GlRenderer {
     return source ? { source, tex: this.upload(source) } : null;
   }
 
-  /** Sets the mesh: rest vertices give the texture coordinates; triangles are fixed. */
+  /** Sets the mesh: rest vertices give the texture coordinates; triangles are fixed (wound to face front at rest). */
   setMesh(rest: Float64Array, triangles: Uint32Array, width: number, height: number): void {
     const gl = this.gl;
     if (this.mesh) gl.deleteVertexArray(this.mesh.vao);
@@ -79,7 +79,7 @@ export class GlRenderer {
     this.attribute('aUv', uv, gl.STATIC_DRAW);
     const index = gl.createBuffer()!;
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, index);
-    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, triangles, gl.STATIC_DRAW);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, frontFacing(rest, triangles), gl.STATIC_DRAW);
     gl.bindVertexArray(null);
     this.mesh = { vao, pos, count: triangles.length, scratch };
   }
@@ -117,7 +117,12 @@ export class GlRenderer {
       gl.bindVertexArray(m.vao);
       gl.bindBuffer(gl.ARRAY_BUFFER, m.pos);
       gl.bufferSubData(gl.ARRAY_BUFFER, 0, m.scratch);
+      // Every triangle faces front at rest (`setMesh`), so the GPU drops exactly those the pose turns over: a fold's
+      // flap, whose place the fold's other layer covers (a jagged wedge of stretched ink at a rigid hinge before).
+      gl.enable(gl.CULL_FACE);
+      gl.cullFace(gl.BACK);
       gl.drawElements(gl.TRIANGLES, m.count, gl.UNSIGNED_INT, 0);
+      gl.disable(gl.CULL_FACE);
     }
     gl.bindVertexArray(null);
   }
@@ -146,6 +151,20 @@ export class GlRenderer {
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
     return tex;
   }
+}
+
+/**
+ * The triangles, each with a negative signed area in image pixels (y down): counter-clockwise on screen, WebGL's
+ * front face once y is flipped to clip space, whichever way the mesh winds them (a copy, two corners swapped where needed).
+ */
+function frontFacing(rest: Float64Array, triangles: Uint32Array): Uint32Array {
+  const out = Uint32Array.from(triangles);
+  for (let t = 0; t + 2 < out.length; t += 3) {
+    const [a, b, c] = [out[t], out[t + 1], out[t + 2]];
+    const area = (rest[2 * b] - rest[2 * a]) * (rest[2 * c + 1] - rest[2 * a + 1]) - (rest[2 * c] - rest[2 * a]) * (rest[2 * b + 1] - rest[2 * a + 1]);
+    if (area > 0) [out[t + 1], out[t + 2]] = [c, b];
+  }
+  return out;
 }
 
 function link(gl: WebGL2RenderingContext): WebGLProgram {
