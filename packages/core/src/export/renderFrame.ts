@@ -86,14 +86,17 @@ export function renderFrame(
   const below = new Uint8Array(width * height * 4);
   const above = new Uint8Array(width * height * 4);
   const drawn = new Uint8Array(width * height);
-  renderMesh(texture, mesh.rest, placed, layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 0), { width, height, data: below }, drawn);
+  // Folded flaps are dropped, as the editor's view drops them, so an export looks like its preview.
+  renderMesh(texture, mesh.rest, placed, layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 0), { width, height, data: below }, drawn, turnedOver);
   const top = layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 1);
   if (top.length > 0) {
     drawn.fill(0);
-    renderMesh(texture, mesh.rest, placed, top, { width, height, data: above }, drawn);
+    renderMesh(texture, mesh.rest, placed, top, { width, height, data: above }, drawn, turnedOver);
   }
   return downsample(below, above, layout.width, layout.height, ss, options.background ?? 'transparent', box);
 }
+
+const turnedOver = { dropTurnedOver: true } as const;
 
 function movedTriangles(reference: Float64Array, posed: Float64Array, triangles: Uint32Array): Uint8Array {
   const moved = new Uint8Array(triangles.length / 3);

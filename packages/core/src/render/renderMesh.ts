@@ -26,6 +26,8 @@ const COORDINATE_LIMIT = 65536;
  * @param drawn Optional, `width * height` bytes: when given, a pixel marked 1 is left alone and a pixel
  *   this call draws (with non-zero alpha) is marked 1, so the first triangle to cover a pixel wins and
  *   overlapping triangles never blend twice.
+ * @param options `dropTurnedOver`: skip each triangle whose deformed winding is the reverse of its rest winding
+ *   (a fold's flap: the fold's other layer covers its place), as the editor's WebGL view culls them. Default false.
  * @throws HoneError `BAD_ARGUMENT` when array sizes do not match.
  * @example renderMesh(picture, mesh.vertices, deformed, mesh.triangles, out)
  */
@@ -36,6 +38,7 @@ export function renderMesh(
   triangles: Uint32Array,
   target: { width: number; height: number; data: Uint8ClampedArray | Uint8Array },
   drawn?: Uint8Array,
+  options: { readonly dropTurnedOver?: boolean } = {},
 ): void {
   if (drawn && drawn.length !== target.width * target.height) throw new HoneError('BAD_ARGUMENT', 'drawn must hold width × height bytes');
   if (texture.data.length !== texture.width * texture.height * 4 || target.data.length !== target.width * target.height * 4) {
@@ -55,6 +58,7 @@ export function renderMesh(
     height: target.height,
     data: new Uint8Array(target.data.buffer, target.data.byteOffset, target.data.length),
     drawn: drawn ?? null,
+    dropTurnedOver: options.dropTurnedOver === true,
   };
   for (let t = 0; t < triangles.length / 3; t++) {
     drawTriangle(texels, texture, rest, deformed, triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2], bytes);
@@ -82,6 +86,10 @@ function drawTriangle(
   const area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
   const det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
   if (area === 0 || det === 0) return;
+  if (target.dropTurnedOver) {
+    const restDet = (rest[2 * i1] - rest[2 * i0]) * (rest[2 * i2 + 1] - rest[2 * i0 + 1]) - (rest[2 * i2] - rest[2 * i0]) * (rest[2 * i1 + 1] - rest[2 * i0 + 1]);
+    if (restDet * det < 0) return;
+  }
   if (area < 0) {
     // Edge tests below assume a positive area: swap two corners (the texture map does not depend on order).
     const sx = bx, sy = by;
@@ -127,6 +135,8 @@ interface Target {
   readonly height: number;
   readonly data: Uint8Array;
   readonly drawn: Uint8Array | null;
+  /** Skip triangles the deformation turns over (see `renderMesh`'s options). */
+  readonly dropTurnedOver: boolean;
 }
 
 interface AffineSpan {

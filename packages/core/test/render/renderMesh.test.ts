@@ -141,6 +141,30 @@ describe('renderMesh', () => {
     expect([0, 1, 2, 3, 4].map((x) => out.data[4 * x])).toEqual([0, 57, 113, 170, 227]);
   });
 
+  it('dropTurnedOver skips a fold\'s flap (a triangle whose winding the deformation reverses), and only that', () => {
+    const texture = noise(16, 16, () => 255);
+    const rest = new Float64Array([0, 0, 10, 0, 10, 10, 0, 10]);
+    // Corner 3 pulled across the diagonal 0–2: triangle (0, 2, 3) turns over onto (0, 1, 2).
+    const folded = new Float64Array([0, 0, 10, 0, 10, 10, 8, 2]);
+    const flapFirst = new Uint32Array([0, 2, 3, 0, 1, 2]);
+    const render = (triangles: Uint32Array, dropTurnedOver: boolean) => {
+      const out = blank(16, 16);
+      renderMesh(texture, rest, folded, triangles, out, new Uint8Array(256), { dropTurnedOver });
+      return Array.from(out.data);
+    };
+    const keptOnly = render(new Uint32Array([0, 1, 2]), false);
+    expect(render(flapFirst, true)).toEqual(keptOnly);
+    // Without the option the flap, drawn first, wins the pixels it covers.
+    expect(render(flapFirst, false)).not.toEqual(keptOnly);
+    // A mirror turns every triangle over, yet the rest winding is the reference, not the screen's.
+    const mirrored = new Float64Array([10, 0, 0, 0, 0, 10, 10, 10]);
+    const out = blank(16, 16);
+    renderMesh(texture, rest, mirrored, new Uint32Array([0, 1, 2, 0, 2, 3]), out, undefined, { dropTurnedOver: true });
+    expect(out.data.some((v) => v !== 0)).toBe(false);
+    renderMesh(texture, rest, rest, new Uint32Array([0, 2, 1, 0, 3, 2]), out, undefined, { dropTurnedOver: true });
+    expect(out.data.filter((_, i) => i % 4 === 3 && out.data[i] === 255).length).toBeGreaterThan(90);
+  });
+
   it('rejects mismatched arrays', () => {
     const t = flat(2, 2, [0, 0, 0, 255]);
     expect(() => renderMesh(t, new Float64Array(4), new Float64Array(6), new Uint32Array(0), blank(2, 2))).toThrow(expect.objectContaining({ code: 'BAD_ARGUMENT' }));
