@@ -10,6 +10,8 @@ export interface LimbTip {
   /** The tip, image pixels. */
   readonly x: number;
   readonly y: number;
+  /** The tip's mesh vertex id (an outline vertex). */
+  readonly vertex: number;
   /** A triangle of the terminal region with the tip as a corner. */
   readonly triangle: number;
   /** The triangle just beyond the end's chord, on the side away from the body (the terminal region's first). */
@@ -34,7 +36,7 @@ export interface LimbTip {
  * @param mesh The contour CDT the axis was built on.
  * @param path Axis vertex ids of a terminal branch, ending at the end vertex.
  * @param scratch Flood arrays sized to the mesh's triangle count.
- * @example findLimbTip(axis, mesh, [4, 5, 6], scratch) // { x: 12, y: 40, triangle: 3, sideTriangle: 2, dx: 0, dy: 1, regionCount: 5 }
+ * @example findLimbTip(axis, mesh, [4, 5, 6], scratch) // { x: 12, y: 40, vertex: 17, triangle: 3, sideTriangle: 2, dx: 0, dy: 1, regionCount: 5 }
  */
 export function findLimbTip(axis: ChordalAxis, mesh: TriMesh, path: readonly number[], scratch: FloodScratch): LimbTip | null {
   if (path.length < 2) return null;
@@ -61,7 +63,7 @@ export function findLimbTip(axis: ChordalAxis, mesh: TriMesh, path: readonly num
     }
   }
   if (best < 0) return null;
-  return { x: vertices[2 * best], y: vertices[2 * best + 1], triangle: bestTriangle, sideTriangle: start, dx, dy, regionCount: count };
+  return { x: vertices[2 * best], y: vertices[2 * best + 1], vertex: best, triangle: bestTriangle, sideTriangle: start, dx, dy, regionCount: count };
 }
 
 /**

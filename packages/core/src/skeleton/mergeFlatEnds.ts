@@ -1,5 +1,6 @@
 import type { ChordalAxis, TriMesh } from '../types.ts';
 import type { Branch } from './traceBranches.ts';
+import type { OutlineLinks } from './linkOutline.ts';
 
 /** Largest angle between each twig (branch point → its end) and the limb's own direction: 70°. */
 const MAX_TWIG_ANGLE = (70 * Math.PI) / 180;
@@ -38,15 +39,17 @@ const CORNER_REACH = 0.2;
  * Hand-written: no library does this; it is this project's addition to Teddy's pruning, like `pruneBranches`.
  * @param axis The chordal axis (image pixels; `vertexTriangles` into `mesh`).
  * @param mesh The contour CDT the axis was built on.
+ * @param links Its outline links (`linkOutline`).
  * @param branches The branches (mutated: the twigs of each flat end get `alive = false`).
  * @param incident Per node (axis vertex id), the ids of the branches that start or end there.
  * @param degree Per axis vertex, its node degree (mutated: B drops to 1, each twig's end to 0).
  * @returns How many flat ends were joined.
- * @example mergeFlatEnds(axis, mesh, traced.branches, incident, degree) // 1: a fan tail's two corners, now one end
+ * @example mergeFlatEnds(axis, mesh, linkOutline(mesh), traced.branches, incident, degree) // 1: a fan tail's two corners, now one end
  */
 export function mergeFlatEnds(
   axis: ChordalAxis,
   mesh: TriMesh,
+  links: OutlineLinks,
   branches: Branch[],
   incident: ReadonlyMap<number, readonly number[]>,
   degree: Int32Array,
@@ -111,7 +114,7 @@ export function mergeFlatEnds(
     const nodeSide = Math.sign(side(bx, by)) || 1;
     const depth = (nodeSide * side(meshData.vertices[2 * corner], meshData.vertices[2 * corner + 1])) / chord;
     if (depth > MAX_NOTCH) return null;
-    if (!(outlineDeviation(meshData, corner, ends.map((e) => [p[2 * e], p[2 * e + 1]] as [number, number])) <= MAX_STRAY)) return null;
+    if (!(outlineDeviation(meshData, links, corner, ends.map((e) => [p[2 * e], p[2 * e + 1]] as [number, number])) <= MAX_STRAY)) return null;
     return depth + worstAngle;
   }
 }
@@ -156,18 +159,10 @@ function wrap(a: number): number {
  * between the twigs) both ways to those corners, and the line runs between the two corners. Infinity when the
  * walk does not reach them within twice the line's length each way (a notch, or the other side of the shape).
  */
-function outlineDeviation(mesh: TriMesh, corner: number, ends: [number, number][]): number {
+function outlineDeviation(mesh: TriMesh, links: OutlineLinks, corner: number, ends: [number, number][]): number {
   const v = mesh.vertices;
   const count = v.length >> 1;
-  const next = new Int32Array(count).fill(-1);
-  const previous = new Int32Array(count).fill(-1);
-  for (let h = 0; h < mesh.triangles.length; h++) {
-    if (mesh.neighbors[h] !== -1) continue;
-    const a = mesh.triangles[h];
-    const b = mesh.triangles[h % 3 === 2 ? h - 2 : h + 1];
-    next[a] = b;
-    previous[b] = a;
-  }
+  const { next, previous } = links;
   const nearest = ends.map(([x, y]) => {
     let best = -1;
     let bestDistance = Infinity;

@@ -7,6 +7,8 @@ import { areaBeyond } from './areaBeyond.ts';
 import { chordOfVertex } from './chordOfVertex.ts';
 import { findLimbTip, type FloodScratch } from './findLimbTip.ts';
 import { mergeFlatEnds } from './mergeFlatEnds.ts';
+import { isBodyCorner } from './isBodyCorner.ts';
+import { linkOutline, type OutlineLinks } from './linkOutline.ts';
 
 /** The two thresholds of significance pruning (see `SkeletonOptions`). */
 export interface PruneSettings {
@@ -50,9 +52,10 @@ export interface PruneMesh {
  * Significance is the smaller of the area score (areaFraction / minAreaRatio) and the larger of the reach score
  * (reach / (minBranchRatio · R)) and the protrusion score (protrusion / (minProtrusion · r)); below 1 prunes.
  * Pruning never takes a branch point below degree 2, so a limb is never removed whole because of its own twigs:
- * of two twigs forking at a limb's tip the weaker goes, and the other then continues the limb. Last, two twigs
+ * of two twigs forking at a limb's tip the weaker goes, and the other then continues the limb. Then two twigs
  * that are the corners of one straight end (a fan tail) are both removed and the limb ends at their fork
- * (`mergeFlatEnds`).
+ * (`mergeFlatEnds`). Last, twigs into corners of the body's own outline (a triangle dress's hem corners, a V's
+ * apex: `isBodyCorner`) are pruned the same way, nearest tip first.
  *
  * @param axis The chordal axis.
  * @param traced The branches (mutated: pruned and merged ones get `alive = false`, merged ones are appended).
@@ -82,40 +85,71 @@ export function pruneBranches(
     attach(first, id);
     attach(last, id);
   });
-  const candidates: { id: number; base: number; score: number }[] = [];
   let segments: Float64Array | null = null;
   const outline = () => (segments ??= outlineSegments(meshInfo!.mesh));
-  const consider = (id: number) => {
-    const oriented = terminalPath(branches[id], degree);
-    if (!oriented) return;
-    const score = significance(axis, oriented, settings, meshInfo, outline);
-    if (score < 1) candidates.push({ id, base: oriented[0], score });
-  };
-  for (let id = 0; id < branches.length; id++) consider(id);
-  for (;;) {
-    let pick = -1;
-    for (let i = 0; i < candidates.length; i++) {
-      const c = candidates[i];
-      if (!branches[c.id].alive || degree[c.base] < 3) continue;
-      if (pick < 0 || c.score < candidates[pick].score) pick = i;
+  /** Prunes, least score first, every terminal branch `score` rates below 1, merging at branch points left with two. */
+  const pruneWhere = (score: (path: readonly number[]) => number) => {
+    const candidates: { id: number; base: number; score: number }[] = [];
+    const consider = (id: number) => {
+      const oriented = terminalPath(branches[id], degree);
+      if (!oriented) return;
+      const value = score(oriented);
+      if (value < 1) candidates.push({ id, base: oriented[0], score: value });
+    };
+    for (let id = 0; id < branches.length; id++) consider(id);
+    for (;;) {
+      let pick = -1;
+      for (let i = 0; i < candidates.length; i++) {
+        const c = candidates[i];
+        if (!branches[c.id].alive || degree[c.base] < 3) continue;
+        if (pick < 0 || c.score < candidates[pick].score) pick = i;
+      }
+      if (pick < 0) break;
+      const { id, base } = candidates[pick];
+      const branch = branches[id];
+      branch.alive = false;
+      degree[branch.path[0]]--;
+      degree[branch.path[branch.path.length - 1]]--;
+      if (degree[base] !== 2) continue;
+      const merged = mergeAt(base, incident.get(base) ?? [], branches);
+      if (merged === null) continue;
+      degree[base] = 0;
+      const newId = branches.push(merged) - 1;
+      attach(merged.path[0], newId);
+      attach(merged.path[merged.path.length - 1], newId);
+      consider(newId);
     }
-    if (pick < 0) break;
-    const { id, base } = candidates[pick];
-    const branch = branches[id];
-    branch.alive = false;
-    degree[branch.path[0]]--;
-    degree[branch.path[branch.path.length - 1]]--;
-    if (degree[base] !== 2) continue;
-    const merged = mergeAt(base, incident.get(base) ?? [], branches);
-    if (merged === null) continue;
-    degree[base] = 0;
-    const newId = branches.push(merged) - 1;
-    attach(merged.path[0], newId);
-    attach(merged.path[merged.path.length - 1], newId);
-    consider(newId);
+  };
+  pruneWhere((path) => significance(axis, path, settings, meshInfo, outline));
+  if (meshInfo) {
+    const links = linkOutline(meshInfo.mesh);
+    mergeFlatEnds(axis, meshInfo.mesh, links, branches, incident, degree);
+    const corner = (path: readonly number[]) => cornerScore(axis, meshInfo, links, path, outline);
+    pruneWhere((path) => {
+      const score = corner(path);
+      if (!(score < 1)) return score;
+      // A branch point whose every branch is a corner (a lone triangle) has no part to keep: leave it whole.
+      const end = path[path.length - 1];
+      for (const id of incident.get(path[0]) ?? []) {
+        const other = terminalPath(branches[id], degree);
+        if (branches[id].alive && (other === null || (other[0] === path[0] && other[other.length - 1] !== end && !(corner(other) < 1)))) return score;
+      }
+      return Infinity;
+    });
   }
-  if (meshInfo) mergeFlatEnds(axis, meshInfo.mesh, branches, incident, degree);
   return degree;
+}
+
+/** Below 1 when the twig is a corner of the body (`isBodyCorner`), lower the nearer its tip; else Infinity. */
+function cornerScore(axis: ChordalAxis, meshInfo: PruneMesh, links: OutlineLinks, path: readonly number[], outline: () => Float64Array): number {
+  const { mesh } = meshInfo;
+  const tip = findLimbTip(axis, mesh, path, meshInfo.scratch);
+  const disc = junctionDisc(mesh, axis.vertexTriangles[path[0]], outline);
+  if (!tip || !disc) return Infinity;
+  const base: [number, number] = [axis.vertices[2 * path[0]], axis.vertices[2 * path[0] + 1]];
+  if (!isBodyCorner(mesh, links, tip.vertex, base, disc)) return Infinity;
+  const reach = len(tip.x - base[0], tip.y - base[1]) / disc.r;
+  return reach / (1 + reach);
 }
 
 /** The branch's path from its branch point to its end when it is terminal (end degree 1, other >= 3), else null. */

@@ -1,5 +1,6 @@
-// Test-only painter: rasterises capsules and discs into an RGBA picture (pixel centres inside = painted).
+// Test-only painter: rasterises capsules, discs and polygons into an RGBA picture (pixel centres inside = painted).
 import type { Picture } from '../../src/types.ts';
+import { insidePolygon } from '../pick/meshHelpers.ts';
 
 /** A capsule from (x1, y1) to (x2, y2) with radius r, image pixels. */
 export type Capsule = readonly [x1: number, y1: number, x2: number, y2: number, r: number];
@@ -8,18 +9,20 @@ export interface PaintOptions {
   width: number;
   height: number;
   capsules: readonly Capsule[];
+  /** Polygons ([x, y] corners, image pixels) painted too. Default none. */
+  polygons?: readonly (readonly (readonly [number, number])[])[];
   /** RGBA of the shape. Default opaque black. */
   ink?: readonly [number, number, number, number];
   /** RGBA of the background. Default opaque white. */
   paper?: readonly [number, number, number, number];
 }
 
-/** Paints the union of capsules (a disc is a capsule of zero length). */
-export function paintShapes({ width, height, capsules, ink = [0, 0, 0, 255], paper = [255, 255, 255, 255] }: PaintOptions): Picture {
+/** Paints the union of capsules (a disc is a capsule of zero length) and polygons. */
+export function paintShapes({ width, height, capsules, polygons = [], ink = [0, 0, 0, 255], paper = [255, 255, 255, 255] }: PaintOptions): Picture {
   const data = new Uint8Array(width * height * 4);
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
-      const colour = capsules.some((c) => insideCapsule(c, x, y)) ? ink : paper;
+      const colour = capsules.some((c) => insideCapsule(c, x, y)) || polygons.some((p) => insidePolygon(p, x, y)) ? ink : paper;
       data.set(colour, 4 * (y * width + x));
     }
   }

@@ -87,9 +87,10 @@ describe('a limb that ends straight gets one end joint, not one per corner', () 
       { numRuns: 30, seed: 2026 },
     );
     console.log(`fish: ${30 - failures.length} of 30 right${failures.map((f) => `\n  ${f}`).join('')}`);
-    // Measured: 0 of 30 before mergeFlatEnds, 29 of 30 with it. The miss (printed) is a long tail that flares
-    // little (32 px half-width, 107 px long), with fins: 5 ends, its corners still two.
-    expect(failures.length).toBeLessThanOrEqual(1);
+    // Measured: 0 of 30 before mergeFlatEnds, 29 of 30 with it, 30 of 30 once corners of the body are pruned too
+    // (`isBodyCorner`): the last miss was a long tail that flares little (32 px half-width, 107 px long), with
+    // fins, whose two corners were still two ends.
+    expect(failures).toEqual([]);
   }, 120_000);
 
   it('a tail forked by a deep notch keeps both lobes: two ends on the tail', () => {
