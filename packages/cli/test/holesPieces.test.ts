@@ -32,6 +32,17 @@ describe('hone rig: holes (honoured by default, --no-holes fills them)', () => {
     expect(json.loopCuts).toEqual([]);
   });
 
+  it('--open-contacts: the hole between hand and leg is opened into the contour, the skeleton is a tree with one more end', async () => {
+    const kept = await rigJson(sprite);
+    const json = await rigJson(sprite, '--open-contacts');
+    expect(json.holes).toEqual([]);
+    expect(json.triangulation.vertices).toEqual(json.contour);
+    expect(checkTriMesh(rigFromJson(json).mesh)).toEqual([]);
+    expect(json.skeleton.bones).toHaveLength(json.skeleton.joints.length - 1);
+    const ends = (rig: RigJson) => rig.skeleton.joints.filter((j) => j.kind === 'end').length;
+    expect(ends(json)).toBe(ends(kept) + 1);
+  });
+
   it('holes are honoured by default: the same JSON as --holes', async () => {
     expect(await rigJson(sprite)).toEqual(await rigJson(sprite, '--holes'));
   });

@@ -18,11 +18,13 @@ export const rigFlags = {
 
 /**
  * The flags only `rig` takes: `--loop-cut X,Y` (repeatable: cut the skeleton's loop nearest X,Y there for picking,
- * recorded as the JSON's `loopCuts`, instead of where each loop is thinnest), `--pieces` (keep every piece, not only
- * the main one) and `--min-piece-area F` (with `--pieces`: the speck threshold, a fraction of the largest piece).
+ * recorded as the JSON's `loopCuts`, instead of where each loop is thinnest), `--open-contacts` (open each small hole
+ * where two parts touch into the outline, `RigOptions.openContacts`), `--pieces` (keep every piece, not only the main
+ * one) and `--min-piece-area F` (with `--pieces`: the speck threshold, a fraction of the largest piece).
  */
 export const pieceFlags = {
   'loop-cut': { type: 'string', multiple: true },
+  'open-contacts': { type: 'boolean' },
   pieces: { type: 'boolean' },
   'min-piece-area': { type: 'string' },
 } as const;
@@ -71,6 +73,7 @@ export interface RigFlagValues {
   holes?: boolean;
   'no-holes'?: boolean;
   'loop-cut'?: string[];
+  'open-contacts'?: boolean;
   pieces?: boolean;
   'min-piece-area'?: string;
 }
@@ -81,6 +84,7 @@ export function rigOptionsFrom(values: RigFlagValues): RigOptions {
   if (detail < 0 || detail > 1) throw new CliError('', `--detail must lie in [0, 1], got ${detail}`);
   const options: { -readonly [K in keyof RigOptions]: RigOptions[K] } = { detail, skeleton: { bendJoints: !values['no-bends'] }, holes: values['no-holes'] !== true };
   if (values.holes && values['no-holes']) throw new CliError('', 'give --holes or --no-holes, not both');
+  if (values['open-contacts']) options.openContacts = true;
   if (values['loop-cut']?.length) options.loopCuts = Float64Array.from(values['loop-cut'].flatMap((p) => parsePoint(p, '--loop-cut')));
   if (values.pieces) {
     options.pieces = true;

@@ -28,6 +28,13 @@ export interface RigOptions {
    * With false the CDT is the paper's outer-contour-only one (holes triangulated over as if filled).
    */
   readonly holes?: boolean;
+  /**
+   * Open each small hole where two parts touch (a hand pressed against a leg) into the outline by a thin bridge at the
+   * contact (`openContactHoles`), so both parts keep their own limb and end joint. Default false, for now: whether a
+   * contact's hole is opened can still change with a rescale of the picture (adventurer_jump resampled ×1.5 keeps it,
+   * its hole shrinking from 5.7 × 2.25 to 7.2 px² under lanczos3), which the metamorphic tests do not allow.
+   */
+  readonly openContacts?: boolean;
   /** Smallest hole honoured, in square pixels of its simplified polygon; smaller ones are filled. Default 3 (one-pixel holes are noise). */
   readonly minHoleArea?: number;
   /** Where to cut the skeleton's loops for picking: points `[x0, y0, ...]` in image pixels, one per loop (see `findLoopCuts`). Default: where each loop is thinnest. */

@@ -9,6 +9,7 @@ import { findLoopCuts } from '../pick/findLoopCuts.ts';
 import { signedArea } from '../math/polygonArea.ts';
 import { isHoneError } from '../errors.ts';
 import { placeCuts } from '../cuts/placeCuts.ts';
+import { openContactHoles } from '../polygon/openContactHoles.ts';
 import { lapTime, now } from './lapTime.ts';
 
 /** Default smallest hole honoured, in square pixels: a one-pixel hole (area 2 on pixel centres) is noise. */
@@ -18,7 +19,9 @@ export const defaultMinHoleArea = 3;
  * Runs the per-piece part of the pipeline on one piece's traced contours: polygon → CDT (honouring holes)
  * → chordal axis → skeleton, plus the loop cuts of its holes.
  *
- * Holes (unless `options.holes` is false) are simplified like the outer contour; a hole is left out (its
+ * Holes (unless `options.holes` is false) are simplified like the outer contour; a small one where two parts touch
+ * is opened into the outer polygon by a thin bridge (`openContactHoles`, with `options.openContacts`), so
+ * the polygon used then runs round it; a hole is left out (its
  * area triangulated as if filled) when its polygon has under 3 points or less than `minHoleArea` square
  * pixels, when it shares a point with the outer polygon or a hole already taken (a one-pixel wall), or when
  * the CDT cannot honour it (its simplified outline crosses another ring): then holes are added one at a time
@@ -39,9 +42,12 @@ export function rigPiece(contours: ContourSet, options: RigOptions, timings?: Ri
   const detail = options.detail ?? 0.5;
   // Cuts (RigOptions.cuts, inner lines) become thin notches of the polygon or thin holes (`placeCuts`); none: as before.
   const placed = placeCuts(simplifyContour(contours.outer, { detail }), options.cuts ?? [], options.cutSnap === undefined ? {} : { snap: options.cutSnap });
-  const polygon = placed.polygon;
-  const traced = options.holes === false ? [] : candidateHoles(polygon, contours.holes, detail, options.minHoleArea ?? defaultMinHoleArea);
-  const candidates = placed.holes.length ? [...traced, ...placed.holes] : traced;
+  const traced = options.holes === false ? [] : candidateHoles(placed.polygon, contours.holes, detail, options.minHoleArea ?? defaultMinHoleArea);
+  // Small holes where two parts touch are opened into the outline, so each part keeps its own limb (`openContactHoles`).
+  const opened = options.openContacts !== true || traced.length === 0 ? null : openContactHoles(placed.polygon, traced, placed.holes);
+  const polygon = opened ? opened.polygon : placed.polygon;
+  const kept = opened ? opened.holes : traced;
+  const candidates = placed.holes.length ? [...kept, ...placed.holes] : kept;
   t = lapTime(timings, 'contour', t);
   const { holes, triangulated } = triangulateHoles(polygon, candidates);
   const mesh = classifyTriangles(triangulated);

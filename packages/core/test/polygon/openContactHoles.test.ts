@@ -1,0 +1,71 @@
+// Opening the small holes where two parts touch (`openContactHoles`, `RigOptions.openContacts`). On the three shared
+// sprites with a hole (a hand pressed against a leg, a raised hand against the head) the skeleton loops round the
+// hole and the hand is a bend joint on the loop, not an end; opened, the skeleton is a tree and the hand is an end.
+import { describe, expect, it } from 'vitest';
+import { buildRig } from '../../src/pipeline/buildRig.ts';
+import { openContactHoles } from '../../src/polygon/openContactHoles.ts';
+import { checkSimplePolygon } from '../../src/check/checkSimplePolygon.ts';
+import { checkTriMesh } from '../../src/check/checkTriMesh.ts';
+import { checkSkeleton } from '../../src/check/checkSkeleton.ts';
+import { signedArea } from '../../src/math/polygonArea.ts';
+import { JointKind } from '../../src/types.ts';
+import { loadPicture, kenneyPath } from '../helpers/loadPicture.ts';
+import { paintShapes } from '../helpers/paintShapes.ts';
+
+const ends = (rig: ReturnType<typeof buildRig>) => {
+  const { joints, jointKinds } = rig.skeleton;
+  const out: [number, number][] = [];
+  for (let j = 0; j < jointKinds.length; j++) if (jointKinds[j] === JointKind.end) out.push([joints[2 * j], joints[2 * j + 1]]);
+  return out;
+};
+
+describe('openContactHoles', () => {
+  // The hand each sprite lost to the loop, image pixels (read off the sprites), and the ends it has with the hole kept.
+  const sprites = [
+    { name: 'player_walk1', hand: [11, 88], kept: 3 },
+    { name: 'soldier_walk1', hand: [11, 88], kept: 3 },
+    { name: 'adventurer_jump', hand: [68, 37], kept: 3 },
+  ] as const;
+  for (const { name, hand, kept } of sprites) {
+    it(`${name}: the hole is opened at the contact; the skeleton is a tree with an end joint on the hand`, async () => {
+      const picture = await loadPicture(kenneyPath(name));
+      const before = buildRig(picture);
+      const after = buildRig(picture, { openContacts: true });
+      expect(before.holes).toHaveLength(1);
+      expect(ends(before)).toHaveLength(kept);
+      expect(ends(before).some(([x, y]) => Math.hypot(x - hand[0], y - hand[1]) <= 8)).toBe(false);
+      expect(after.holes).toHaveLength(0);
+      expect(checkSimplePolygon(after.polygon.points)).toEqual([]);
+      expect(checkTriMesh(after.mesh, after.polygon, [])).toEqual([]);
+      // The joined polygon covers the shape minus the hole and the bridge's 1 px sliver.
+      const shape = signedArea(before.polygon.points) + signedArea(before.holes[0].points);
+      expect(Math.abs(signedArea(after.polygon.points) - shape)).toBeLessThan(15);
+      expect(checkSkeleton(after.skeleton, { axis: after.axis, mesh: after.mesh })).toEqual([]);
+      expect(after.skeleton.bones.length / 2).toBe(after.skeleton.jointKinds.length - 1);
+      expect(ends(after).length).toBeGreaterThan(kept);
+      expect(ends(after).some(([x, y]) => Math.hypot(x - hand[0], y - hand[1]) <= 8)).toBe(true);
+    });
+  }
+
+  it('keeps a hole that is no contact: a small hole near a convex outline (no notch) and an arm on the hip (over 1 % of the shape)', () => {
+    // A disc with a small hole (an eye, 0.3 % of the disc) 10 px inside its rim: near enough for a bridge, but the rim has no notch.
+    const disc = paintShapes({ width: 200, height: 200, capsules: [[100, 100, 100, 100, 80]] });
+    for (let y = 0; y < 200; y++) for (let x = 0; x < 200; x++) if (Math.hypot(x - 100, y - 34) <= 4) disc.data.set([255, 255, 255, 255], 4 * (y * 200 + x));
+    expect(buildRig(disc).holes).toHaveLength(1);
+    expect(buildRig(disc, { openContacts: true }).holes).toHaveLength(1);
+    // A body with an arm bent to the hip: the hole between arm and body is large.
+    const akimbo = paintShapes({ width: 300, height: 300, capsules: [[150, 60, 150, 60, 30], [150, 90, 150, 220, 35], [180, 110, 240, 150, 9], [240, 150, 182, 190, 9]] });
+    const rig = buildRig(akimbo, { openContacts: true });
+    expect(rig.holes).toHaveLength(1);
+  });
+
+  it('leaves the polygon as it is when no hole qualifies, and never opens a hole across another ring', () => {
+    const polygon = { points: Float64Array.of(0, 0, 100, 0, 100, 100, 0, 100) };
+    // Clockwise on screen is positive; holes run the other way.
+    const hole = { points: Float64Array.of(40, 40, 40, 60, 60, 60, 60, 40) };
+    const result = openContactHoles(polygon, [hole]);
+    expect(result.polygon).toBe(polygon);
+    expect(result.holes).toEqual([hole]);
+    expect(result.bridges).toEqual([]);
+  });
+});
