@@ -7,7 +7,7 @@ import { kenneyPath } from '../../core/test/helpers/loadPicture.ts';
 import { hone, temporaryFolder } from './cliHarness.ts';
 import { writeBlobs } from './blobsPicture.ts';
 
-const sprite = kenneyPath('player_walk1'); // its arm closes a loop: one hole
+const sprite = kenneyPath('player_walk1'); // its hand touches its leg: one hole, opened by default (--no-open-contacts keeps it)
 let folder: string;
 let blobs: string;
 
@@ -32,9 +32,11 @@ describe('hone rig: holes (honoured by default, --no-holes fills them)', () => {
     expect(json.loopCuts).toEqual([]);
   });
 
-  it('--open-contacts: the hole between hand and leg is opened into the contour, the skeleton is a tree with one more end', async () => {
-    const kept = await rigJson(sprite);
-    const json = await rigJson(sprite, '--open-contacts');
+  it('the hole between hand and leg is opened into the contour by default, the skeleton a tree with one more end; --no-open-contacts keeps it', async () => {
+    const kept = await rigJson(sprite, '--no-open-contacts');
+    expect(kept.holes).toHaveLength(1);
+    const json = await rigJson(sprite);
+    expect(await rigJson(sprite, '--open-contacts')).toEqual(json);
     expect(json.holes).toEqual([]);
     expect(json.triangulation.vertices).toEqual(json.contour);
     expect(checkTriMesh(rigFromJson(json).mesh)).toEqual([]);
@@ -48,7 +50,7 @@ describe('hone rig: holes (honoured by default, --no-holes fills them)', () => {
   });
 
   it('--holes: holes lists the hole used, its points follow the contour in the vertices, one more cycle', async () => {
-    const json = await rigJson(sprite, '--holes');
+    const json = await rigJson(sprite, '--holes', '--no-open-contacts');
     expect(json.holes).toHaveLength(1);
     expect(json.triangulation.vertices).toEqual([...json.contour, ...json.holes[0]]);
     expect(json.triangulation.triangles).toHaveLength(json.triangulation.vertices.length - 2 + 2);
@@ -57,7 +59,7 @@ describe('hone rig: holes (honoured by default, --no-holes fills them)', () => {
     expect(checkTriMesh(loaded.mesh, ring(json.contour), json.holes.map(ring))).toEqual([]);
     // pick reads it back and picks.
     const path = join(folder, 'holes.rig.json');
-    expect((await hone('rig', sprite, '--holes', '-o', path)).code).toBe(0);
+    expect((await hone('rig', sprite, '--holes', '--no-open-contacts', '-o', path)).code).toBe(0);
     const end = json.skeleton.joints.find((j) => j.kind === 'end')!;
     const picked = await hone('pick', path, '--at', `${end.x},${end.y}`);
     expect(picked.code).toBe(0);
@@ -65,19 +67,22 @@ describe('hone rig: holes (honoured by default, --no-holes fills them)', () => {
   });
 
   it('--loop-cut X,Y records the cut chord; --holes with --no-holes is refused', async () => {
-    const json = await rigJson(sprite, '--holes', '--loop-cut', '19,80');
+    const json = await rigJson(sprite, '--holes', '--no-open-contacts', '--loop-cut', '19,80');
     expect(json.loopCuts).toHaveLength(1);
     for (const id of json.loopCuts![0]) expect(id).toBeLessThan(json.triangulation.vertices.length);
     const both = await hone('rig', sprite, '--holes', '--no-holes');
     expect(both.code).not.toBe(0);
     expect(both.stderr).toMatch(/--holes or --no-holes/);
+    const contacts = await hone('rig', sprite, '--open-contacts', '--no-open-contacts');
+    expect(contacts.code).not.toBe(0);
+    expect(contacts.stderr).toMatch(/--open-contacts or --no-open-contacts/);
   });
 
   it('pose --holes turns a part and writes the picture', async () => {
     const out = join(folder, 'posed.png');
-    const json = await rigJson(sprite, '--holes');
+    const json = await rigJson(sprite, '--holes', '--no-open-contacts');
     const end = json.skeleton.joints.find((j) => j.kind === 'end')!;
-    const result = await hone('pose', sprite, '--holes', '--at', `${end.x},${end.y}`, '--rotate', '20', '-o', out);
+    const result = await hone('pose', sprite, '--holes', '--no-open-contacts', '--at', `${end.x},${end.y}`, '--rotate', '20', '-o', out);
     expect(result).toMatchObject({ code: 0, stderr: '' });
     expect(existsSync(out)).toBe(true);
   });

@@ -17,10 +17,10 @@ const png = encodePng(picture);
 const ARM = { x: 165, y: 170 };
 
 /** The worker's pipeline in-process, with the page's switches as fields (as `WorkerPipeline` has them). */
-function switchesPipeline(): PipelineService & { holes: boolean; innerLines: boolean; pieces: boolean; minPieceArea: number; asked: RigOptions[] } {
-  const service = hatPipeline({ holes: false, innerLines: true, pieces: false, minPieceArea: 0.02, asked: [] as RigOptions[] }, (detail, cuts) => {
+function switchesPipeline(): PipelineService & { holes: boolean; openContacts: boolean; innerLines: boolean; pieces: boolean; minPieceArea: number; asked: RigOptions[] } {
+  const service = hatPipeline({ holes: false, openContacts: true, innerLines: true, pieces: false, minPieceArea: 0.02, asked: [] as RigOptions[] }, (detail, cuts) => {
     const options: RigOptions = {
-      detail, holes: service.holes, innerLines: service.innerLines, cuts,
+      detail, holes: service.holes, openContacts: service.openContacts, innerLines: service.innerLines, cuts,
       ...(service.pieces ? { pieces: true, minPieceArea: service.minPieceArea } : {}),
     };
     service.asked.push(options);
@@ -55,7 +55,7 @@ describe('project: settings, attachments and depth in the editor', () => {
   it('saves the switches, the attachment (per-piece bone, anchor) and the changed depths', async () => {
     const { ed } = await madeWork();
     const project = parseProject(save(ed));
-    expect(project.rig).toMatchObject({ holes: true, innerLines: false, pieces: true, minPieceArea: 0.03 });
+    expect(project.rig).toMatchObject({ holes: true, openContacts: true, innerLines: false, pieces: true, minPieceArea: 0.03 });
     const link = ed.current.rig!.pieces!.links[0];
     const starts = ed.current.rig!.pieces!.boneStarts;
     expect(project.attachments).toEqual([{ piece: 1, target: 0, bone: link.bone - starts[0], anchor: [link.x, link.y] }]);

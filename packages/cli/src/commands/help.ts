@@ -3,15 +3,15 @@ export const helpText = `hone — one picture of a 2D character becomes a puppet
 
 Usage:
   hone rig <picture|stroke.json> [-o rig.json] [--detail D] [--no-bends] [--no-holes] [--loop-cut X,Y ...]
-           [--open-contacts] [--pieces [--min-piece-area F]] [--cuts cuts.json] [--no-inner-lines]
+           [--no-open-contacts] [--pieces [--min-piece-area F]] [--cuts cuts.json] [--no-inner-lines]
       Find the contour, CDT, chordal axis and skeleton; print (or write) hone-rig JSON.
       --cuts slits the mesh along each stroke of cuts.json ([[[x, y], ...], ...]), so the part it outlines
       (an arm drawn over the body) becomes a limb of its own; the lines drawn inside a drawing's outline are
       used as cuts too unless --no-inner-lines.
       Holes are honoured (the skeleton loops round them; each loop is cut where it is thinnest, or at
-      --loop-cut); --open-contacts opens each small hole where two parts touch (a hand against a leg) into
-      the outline, so each part keeps its own limb; --no-holes fills them (the paper's outer-contour-only
-      CDT); --pieces keeps every piece
+      --loop-cut), except that a small hole where two parts touch (a hand against a leg) is opened into
+      the outline, so each part keeps its own limb (--no-open-contacts keeps it a hole); --no-holes fills
+      them (the paper's outer-contour-only CDT); --pieces keeps every piece
       above F (default 0.02) of the largest, each with its skeleton.
   hone pick <rig.json> --at X,Y
       Which part a click at X,Y moves: {bone, pivot, tip, triangles, fallback}.
@@ -38,7 +38,7 @@ Usage:
   hone bench <pictures...> [--runs N]
       Median milliseconds per pipeline stage and the sizes built, as JSON.
 
-Every pose also takes --no-holes, --cuts cuts.json and --no-inner-lines.
+Every pose also takes --no-holes, --no-open-contacts, --cuts cuts.json and --no-inner-lines.
 Pictures: png, jpg, gif, webp, up to 4096×4096 pixels. Stroke files: {"points": [[x, y], ...]}.
 Coordinates are picture pixels, origin top-left, y down. --detail in [0, 1] (default 0.5).
 Errors print one line "hone <command>: <file>: <problem> [CODE]" and exit with status 1.

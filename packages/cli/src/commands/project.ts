@@ -27,6 +27,8 @@ interface ProjectFlagValues {
   'no-bends'?: boolean;
   holes?: boolean;
   'no-holes'?: boolean;
+  'open-contacts'?: boolean;
+  'no-open-contacts'?: boolean;
   pieces?: boolean;
   'min-piece-area'?: string;
   cuts?: string;
@@ -89,10 +91,11 @@ function withMotion(project: Project, motion: MotionName): Project {
 }
 
 /** The switches given as flags (those not given are left out, so a re-save keeps the project's own). */
-function switchesOf(values: ProjectFlagValues): Partial<Pick<Project['rig'], 'holes' | 'innerLines' | 'pieces' | 'minPieceArea'>> {
+function switchesOf(values: ProjectFlagValues): Partial<Pick<Project['rig'], 'holes' | 'openContacts' | 'innerLines' | 'pieces' | 'minPieceArea'>> {
   const options = rigOptionsFrom(values);
   return {
     ...(values.holes ? { holes: true } : values['no-holes'] ? { holes: false } : {}),
+    ...(values['open-contacts'] ? { openContacts: true } : values['no-open-contacts'] ? { openContacts: false } : {}),
     ...(values['no-inner-lines'] ? { innerLines: false } : {}),
     ...(values.pieces ? { pieces: true, minPieceArea: options.minPieceArea ?? 0.02 } : {}),
   };

@@ -7,24 +7,25 @@ import { CliError, aboutFile } from '../output.ts';
 /**
  * The pipeline flags shared by `rig`, `pose`, `bench`, `export` and `project`; each maps onto a `RigOptions` field:
  * `--detail D`, `--no-bends`, `--holes` (honour the shape's holes, the default: the CDT leaves them empty, the
- * skeleton loops round them; see `RigOptions.holes`) or `--no-holes` (fill them: the paper's outer-contour-only CDT).
+ * skeleton loops round them; see `RigOptions.holes`) or `--no-holes` (fill them: the paper's outer-contour-only CDT),
+ * `--open-contacts` (open each small hole where two parts touch into the outline, the default for rigs built from a
+ * picture; see `RigOptions.openContacts`) or `--no-open-contacts` (keep it a hole: the skeleton loops round it).
  */
 export const rigFlags = {
   detail: { type: 'string' },
   'no-bends': { type: 'boolean' },
   holes: { type: 'boolean' },
   'no-holes': { type: 'boolean' },
+  'open-contacts': { type: 'boolean' },
+  'no-open-contacts': { type: 'boolean' },
 } as const;
 
 /**
  * The flags only `rig` takes: `--loop-cut X,Y` (repeatable: cut the skeleton's loop nearest X,Y there for picking,
- * recorded as the JSON's `loopCuts`, instead of where each loop is thinnest), `--open-contacts` (open each small hole
- * where two parts touch into the outline, `RigOptions.openContacts`), `--pieces` (keep every piece, not only the main
- * one) and `--min-piece-area F` (with `--pieces`: the speck threshold, a fraction of the largest piece).
+ * recorded as the JSON's `loopCuts`, instead of where each loop is thinnest), `--pieces` (keep every piece, not only the main one) and `--min-piece-area F` (with `--pieces`: the speck threshold, a fraction of the largest piece).
  */
 export const pieceFlags = {
   'loop-cut': { type: 'string', multiple: true },
-  'open-contacts': { type: 'boolean' },
   pieces: { type: 'boolean' },
   'min-piece-area': { type: 'string' },
 } as const;
@@ -72,8 +73,9 @@ export interface RigFlagValues {
   'no-bends'?: boolean;
   holes?: boolean;
   'no-holes'?: boolean;
-  'loop-cut'?: string[];
   'open-contacts'?: boolean;
+  'no-open-contacts'?: boolean;
+  'loop-cut'?: string[];
   pieces?: boolean;
   'min-piece-area'?: string;
 }
@@ -84,7 +86,8 @@ export function rigOptionsFrom(values: RigFlagValues): RigOptions {
   if (detail < 0 || detail > 1) throw new CliError('', `--detail must lie in [0, 1], got ${detail}`);
   const options: { -readonly [K in keyof RigOptions]: RigOptions[K] } = { detail, skeleton: { bendJoints: !values['no-bends'] }, holes: values['no-holes'] !== true };
   if (values.holes && values['no-holes']) throw new CliError('', 'give --holes or --no-holes, not both');
-  if (values['open-contacts']) options.openContacts = true;
+  if (values['open-contacts'] && values['no-open-contacts']) throw new CliError('', 'give --open-contacts or --no-open-contacts, not both');
+  if (values['no-open-contacts']) options.openContacts = false;
   if (values['loop-cut']?.length) options.loopCuts = Float64Array.from(values['loop-cut'].flatMap((p) => parsePoint(p, '--loop-cut')));
   if (values.pieces) {
     options.pieces = true;

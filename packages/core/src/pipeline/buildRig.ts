@@ -30,9 +30,8 @@ export interface RigOptions {
   readonly holes?: boolean;
   /**
    * Open each small hole where two parts touch (a hand pressed against a leg) into the outline by a thin bridge at the
-   * contact (`openContactHoles`), so both parts keep their own limb and end joint. Default false, for now: whether a
-   * contact's hole is opened can still change with a rescale of the picture (adventurer_jump resampled ×1.5 keeps it,
-   * its hole shrinking from 5.7 × 2.25 to 7.2 px² under lanczos3), which the metamorphic tests do not allow.
+   * contact (`openContactHoles`), so both parts keep their own limb and end joint. Default true; false keeps every hole
+   * (the skeleton then loops round it). Projects written before this switch existed are rebuilt with false.
    */
   readonly openContacts?: boolean;
   /** Smallest hole honoured, in square pixels of its simplified polygon; smaller ones are filled. Default 3 (one-pixel holes are noise). */

@@ -20,7 +20,7 @@ export const defaultMinHoleArea = 3;
  * → chordal axis → skeleton, plus the loop cuts of its holes.
  *
  * Holes (unless `options.holes` is false) are simplified like the outer contour; a small one where two parts touch
- * is opened into the outer polygon by a thin bridge (`openContactHoles`, with `options.openContacts`), so
+ * is opened into the outer polygon by a thin bridge (`openContactHoles`; not with `options.openContacts` false), so
  * the polygon used then runs round it; a hole is left out (its
  * area triangulated as if filled) when its polygon has under 3 points or less than `minHoleArea` square
  * pixels, when it shares a point with the outer polygon or a hole already taken (a one-pixel wall), or when
@@ -44,7 +44,7 @@ export function rigPiece(contours: ContourSet, options: RigOptions, timings?: Ri
   const placed = placeCuts(simplifyContour(contours.outer, { detail }), options.cuts ?? [], options.cutSnap === undefined ? {} : { snap: options.cutSnap });
   const traced = options.holes === false ? [] : candidateHoles(placed.polygon, contours.holes, detail, options.minHoleArea ?? defaultMinHoleArea);
   // Small holes where two parts touch are opened into the outline, so each part keeps its own limb (`openContactHoles`).
-  const opened = options.openContacts !== true || traced.length === 0 ? null : openContactHoles(placed.polygon, traced, placed.holes);
+  const opened = options.openContacts === false || traced.length === 0 ? null : openContactHoles(placed.polygon, traced, placed.holes);
   const polygon = opened ? opened.polygon : placed.polygon;
   const kept = opened ? opened.holes : traced;
   const candidates = placed.holes.length ? [...kept, ...placed.holes] : kept;

@@ -9,10 +9,10 @@ const MAX_HOLE_AREA = 0.01;
 const MIN_NOTCH_TURN = (40 * Math.PI) / 180;
 /** How far along the outline each way a vertex's turn is measured, pixels (a pixel step's jag is no notch). */
 const TURN_REACH = 4;
-/** Longest bridge, as a multiple of the hole's diameter (its two farthest points). */
-const MAX_BRIDGE = 4;
-/** Width of the opened bridge, pixels: the gap between its two sides. */
-const BRIDGE_WIDTH = 1;
+/** Longest bridge, as a multiple of the hole's distance to the outer polygon (its nearest vertex, notch or not). */
+const MAX_BRIDGE = 1.5;
+/** Width of the opened bridge, pixels: the gap between its two sides (1 px left the deformation mesh slivers of 5°; 2 px, 16°). */
+const BRIDGE_WIDTH = 2;
 
 /** What {@link openContactHoles} did. */
 export interface OpenedHoles {
@@ -36,8 +36,9 @@ export interface OpenedHoles {
  * A hole is opened when:
  * - its area is at most `MAX_HOLE_AREA` of the outer polygon's (a ring's hole, an arm on the hip, stay holes);
  * - a notch of the outer polygon (a vertex whose outline turns inwards by `MIN_NOTCH_TURN` or more, measured over
- *   `TURN_REACH` pixels each way) lies within `MAX_BRIDGE` times the hole's diameter of a hole vertex; the nearest
- *   such pair is the bridge;
+ *   `TURN_REACH` pixels each way) lies within `MAX_BRIDGE` times the hole's distance to the outer polygon of a hole
+ *   vertex: the notch is about as near the hole as the outline is anywhere (the contact is where the parts meet; an
+ *   eye's hole lies nearer the head's rim than the neck's notch); the nearest such pair is the bridge;
  * - the bridge crosses no ring, and the joined polygon is simple.
  * The bridge is `BRIDGE_WIDTH` wide: its notch vertex and hole vertex are each split in two, half the width to
  * either side of it, and the polygon runs from the notch to the hole, round the hole, and back.
@@ -72,16 +73,17 @@ export function openContactHoles(polygon: Contour, holes: readonly Contour[], ob
 function bridgeHole(outer: Float64Array, hole: Float64Array, others: readonly Float64Array[]): { points: Float64Array; bridge: Float64Array } | null {
   const n = outer.length >> 1;
   const m = hole.length >> 1;
-  let diameter = 0;
-  for (let a = 0; a < m; a++) for (let b = a + 1; b < m; b++) diameter = Math.max(diameter, Math.hypot(hole[2 * a] - hole[2 * b], hole[2 * a + 1] - hole[2 * b + 1]));
+  let nearest = Infinity;
   const pairs: [number, number, number][] = [];
   for (let i = 0; i < n; i++) {
-    if (turnAt(outer, i) > -MIN_NOTCH_TURN) continue;
+    const notch = turnAt(outer, i) <= -MIN_NOTCH_TURN;
     for (let j = 0; j < m; j++) {
       const d = Math.hypot(outer[2 * i] - hole[2 * j], outer[2 * i + 1] - hole[2 * j + 1]);
-      if (d <= MAX_BRIDGE * diameter) pairs.push([d, i, j]);
+      nearest = Math.min(nearest, d);
+      if (notch) pairs.push([d, i, j]);
     }
   }
+  pairs.splice(0, pairs.length, ...pairs.filter(([d]) => d <= MAX_BRIDGE * nearest));
   pairs.sort((p, q) => p[0] - q[0]);
   for (const [, i, j] of pairs) {
     if (crossesRing(outer, i, hole, j, [outer, hole, ...others])) continue;

@@ -24,6 +24,7 @@ export interface ProjectContents {
   readonly cuts?: readonly (readonly (readonly [number, number])[])[];
   /** Pipeline switches (`RigOptions`); each left out of the file when undefined. */
   readonly holes?: boolean;
+  readonly openContacts?: boolean;
   readonly innerLines?: boolean;
   readonly pieces?: boolean;
   readonly minPieceArea?: number;
@@ -65,9 +66,10 @@ export function createProject(contents: ProjectContents): Project {
 }
 
 /** The pipeline switches that were given (undefined ones are left out, so the file says only what was chosen). */
-function switchesOf(c: ProjectContents): Partial<Pick<Project['rig'], 'holes' | 'innerLines' | 'pieces' | 'minPieceArea'>> {
-  const out: { holes?: boolean; innerLines?: boolean; pieces?: boolean; minPieceArea?: number } = {};
+function switchesOf(c: ProjectContents): Partial<Pick<Project['rig'], 'holes' | 'openContacts' | 'innerLines' | 'pieces' | 'minPieceArea'>> {
+  const out: { holes?: boolean; openContacts?: boolean; innerLines?: boolean; pieces?: boolean; minPieceArea?: number } = {};
   if (c.holes !== undefined) out.holes = c.holes;
+  if (c.openContacts !== undefined) out.openContacts = c.openContacts;
   if (c.innerLines !== undefined) out.innerLines = c.innerLines;
   if (c.pieces !== undefined) out.pieces = c.pieces;
   if (c.minPieceArea !== undefined) out.minPieceArea = c.minPieceArea;

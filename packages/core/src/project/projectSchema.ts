@@ -46,6 +46,8 @@ export const projectSchema = z.object({
     root: z.int().min(0).nullable(),
     /** Honour the character's holes (`RigOptions.holes`). Absent: false. */
     holes: z.boolean().optional(),
+    /** Open small holes where two parts touch into the outline (`RigOptions.openContacts`). Absent: false (files written before the switch existed were built without). */
+    openContacts: z.boolean().optional(),
     /** Use a line drawing's inner lines as cuts (`RigOptions.innerLines`). Absent: true. */
     innerLines: z.boolean().optional(),
     /** Rig every separate piece (`RigOptions.pieces`). Absent: false, the main piece only. */

@@ -90,7 +90,7 @@ describe('buildBoneHierarchy on a skeleton with loops', () => {
 
   for (const name of ['adventurer_jump', 'player_walk1', 'soldier_walk1']) {
     it(`${name} with holes: its skeleton has a loop; the hierarchy is a tree with one cut bone per loop`, async () => {
-      const rig = buildRig(await loadPicture(kenneyPath(name)), { holes: true });
+      const rig = buildRig(await loadPicture(kenneyPath(name)), { holes: true, openContacts: false });
       const { skeleton } = rig;
       const loops = skeleton.bones.length / 2 - (skeleton.joints.length / 2 - 1);
       expect(loops).toBeGreaterThanOrEqual(1);

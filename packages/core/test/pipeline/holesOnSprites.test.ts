@@ -1,4 +1,5 @@
-// The three kenney sprites whose arm or leg closes a loop, rigged with holes honoured.
+// The three kenney sprites whose arm or leg closes a loop, rigged with holes honoured and kept as holes (openContacts
+// false: by default `openContactHoles` opens these contacts, see test/polygon/openContactHoles.test.ts).
 import { describe, it, expect, beforeAll } from 'vitest';
 import { buildRig, type Rig } from '../../src/pipeline/buildRig.ts';
 import { pickPart } from '../../src/pick/pickPart.ts';
@@ -15,13 +16,13 @@ const withHoles = ['adventurer_jump', 'player_walk1', 'soldier_walk1'] as const;
 describe('kenney sprites with a hole, holes honoured', () => {
   const rigs = new Map<string, Rig>();
   beforeAll(async () => {
-    for (const name of withHoles) rigs.set(name, buildRig(await loadPicture(kenneyPath(name)), { holes: true }));
+    for (const name of withHoles) rigs.set(name, buildRig(await loadPicture(kenneyPath(name)), { holes: true, openContacts: false }));
   });
 
   it('exactly these three sprites have a hole the rig honours', async () => {
     const found: string[] = [];
     for (const name of kenneyNames) {
-      const rig = rigs.get(name) ?? buildRig(await loadPicture(kenneyPath(name)), { holes: true });
+      const rig = rigs.get(name) ?? buildRig(await loadPicture(kenneyPath(name)), { holes: true, openContacts: false });
       if (rig.holes.length > 0) found.push(name);
     }
     expect(found).toEqual([...withHoles]);

@@ -8,7 +8,7 @@
 // sharp centre: zombie_stand's flat, wide feet at ×2 (11.6 px: the joint goes from a corner of the sole, where the
 // limb's end direction tilts into it, to the foot's middle: `placeEndJoint`'s known weakness), mouse_walk's ear at
 // ×1.5 (7.9 px, on a 58 × 35 px sprite), and the bunnies' tapered ears: bunny1_jump 4.2 px at ×2 and 2.4 px at ×1.5,
-// bunny1_stand 3.8 px at ×1.5.
+// bunny1_stand 3.8 px at ×1.5, and adventurer_jump's head at ×2 (4.3 px: its tufts of hair).
 import { describe, expect, it } from 'vitest';
 import sharp from 'sharp';
 import { buildRig, type Rig } from '../../src/pipeline/buildRig.ts';
@@ -25,6 +25,8 @@ const looseEnds: Record<string, number> = {
   'bunny1_jump ×2': 4.5,
   'bunny1_stand ×1.5': 4,
   'bunny1_jump ×1.5': 2.5,
+  // The head, an end since the loop round its raised hand was opened (`openContactHoles`): tufts of hair, no sharp cap.
+  'adventurer_jump ×2': 4.5,
 };
 
 async function enlarge(picture: Picture, factor: number): Promise<Picture> {

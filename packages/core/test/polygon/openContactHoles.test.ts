@@ -1,4 +1,4 @@
-// Opening the small holes where two parts touch (`openContactHoles`, `RigOptions.openContacts`). On the three shared
+// Opening the small holes where two parts touch (`openContactHoles`, `RigOptions.openContacts`, on by default). On the three shared
 // sprites with a hole (a hand pressed against a leg, a raised hand against the head) the skeleton loops round the
 // hole and the hand is a bend joint on the loop, not an end; opened, the skeleton is a tree and the hand is an end.
 import { describe, expect, it } from 'vitest';
@@ -29,17 +29,21 @@ describe('openContactHoles', () => {
   for (const { name, hand, kept } of sprites) {
     it(`${name}: the hole is opened at the contact; the skeleton is a tree with an end joint on the hand`, async () => {
       const picture = await loadPicture(kenneyPath(name));
-      const before = buildRig(picture);
-      const after = buildRig(picture, { openContacts: true });
+      const before = buildRig(picture, { openContacts: false });
+      const after = buildRig(picture);
       expect(before.holes).toHaveLength(1);
       expect(ends(before)).toHaveLength(kept);
       expect(ends(before).some(([x, y]) => Math.hypot(x - hand[0], y - hand[1]) <= 8)).toBe(false);
       expect(after.holes).toHaveLength(0);
       expect(checkSimplePolygon(after.polygon.points)).toEqual([]);
       expect(checkTriMesh(after.mesh, after.polygon, [])).toEqual([]);
-      // The joined polygon covers the shape minus the hole and the bridge's 1 px sliver.
+      // The joined polygon covers the shape minus the hole and the bridge's 2 px wide sliver.
+      const [bridge] = openContactHoles(before.polygon, before.holes).bridges;
+      expect(Array.from(after.polygon.points)).toEqual(Array.from(openContactHoles(before.polygon, before.holes).polygon.points));
+      const sliver = 2 * Math.hypot(bridge[2] - bridge[0], bridge[3] - bridge[1]);
       const shape = signedArea(before.polygon.points) + signedArea(before.holes[0].points);
-      expect(Math.abs(signedArea(after.polygon.points) - shape)).toBeLessThan(15);
+      // Within 3 px²: splitting the bridge's two ends moves their neighbouring edges by a pixel.
+      expect(Math.abs(shape - signedArea(after.polygon.points) - sliver)).toBeLessThan(3);
       expect(checkSkeleton(after.skeleton, { axis: after.axis, mesh: after.mesh })).toEqual([]);
       expect(after.skeleton.bones.length / 2).toBe(after.skeleton.jointKinds.length - 1);
       expect(ends(after).length).toBeGreaterThan(kept);
@@ -51,11 +55,11 @@ describe('openContactHoles', () => {
     // A disc with a small hole (an eye, 0.3 % of the disc) 10 px inside its rim: near enough for a bridge, but the rim has no notch.
     const disc = paintShapes({ width: 200, height: 200, capsules: [[100, 100, 100, 100, 80]] });
     for (let y = 0; y < 200; y++) for (let x = 0; x < 200; x++) if (Math.hypot(x - 100, y - 34) <= 4) disc.data.set([255, 255, 255, 255], 4 * (y * 200 + x));
+    expect(buildRig(disc, { openContacts: false }).holes).toHaveLength(1);
     expect(buildRig(disc).holes).toHaveLength(1);
-    expect(buildRig(disc, { openContacts: true }).holes).toHaveLength(1);
     // A body with an arm bent to the hip: the hole between arm and body is large.
     const akimbo = paintShapes({ width: 300, height: 300, capsules: [[150, 60, 150, 60, 30], [150, 90, 150, 220, 35], [180, 110, 240, 150, 9], [240, 150, 182, 190, 9]] });
-    const rig = buildRig(akimbo, { openContacts: true });
+    const rig = buildRig(akimbo);
     expect(rig.holes).toHaveLength(1);
   });
 

@@ -96,6 +96,7 @@ describe('projectRigOptions', () => {
     expect(options.cuts!.map((c) => Array.from(c))).toEqual([[0, 0, 2, 1]]);
     expect(projectRigOptions(full(), false).pieces).toBeUndefined();
     const plain = projectRigOptions(createProject({ png }));
-    expect(plain).toEqual({ detail: 0.5, skeleton: { bendJoints: true }, holes: false, innerLines: true });
+    expect(plain).toEqual({ detail: 0.5, skeleton: { bendJoints: true }, holes: false, openContacts: false, innerLines: true });
+    expect(projectRigOptions(createProject({ png, holes: true, openContacts: true })).openContacts).toBe(true);
   });
 });

@@ -100,7 +100,7 @@ describe('refineMesh with holes', () => {
 
   for (const name of ['adventurer_jump', 'player_walk1', 'soldier_walk1']) {
     it(`${name} with holes: valid mesh, one loop per ring, no vertex or triangle in a hole`, async () => {
-      const rig = buildRig(await loadPicture(kenneyPath(name)), { holes: true });
+      const rig = buildRig(await loadPicture(kenneyPath(name)), { holes: true, openContacts: false });
       expect(rig.holes.length).toBeGreaterThan(0);
       const starts = contourRings(rig.mesh);
       expect(starts.length - 1).toBe(1 + rig.holes.length);

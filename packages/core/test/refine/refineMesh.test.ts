@@ -89,9 +89,9 @@ describe('refineMesh', () => {
       const mesh = refineMesh(rig.mesh);
       expect(checkDeformationMesh(mesh, rig.mesh), path).toEqual([]);
       // Triangles touching an added point (the contour CDT’s vertices, outer and holes, come first): ≥ 20°, except
-      // beside a hole: the sprites' holes are tiny gaps (6–20 px², edges of ~1 px at spacing 2.3 px: 15–17°) that
-      // refineMesh does not refine towards.
-      expect(minAngle(mesh, rig.mesh.vertices.length / 2), path).toBeGreaterThanOrEqual(rig.holes.length > 0 ? 12 : 20);
+      // beside a hole or the bridge that opened it (`openContactHoles`): the sprites' holes are tiny gaps (6–20 px²,
+      // edges of ~1 px at spacing 2.3 px: 15–17°; the bridge is 2 px wide: 16°) that refineMesh does not refine towards.
+      expect(minAngle(mesh, rig.mesh.vertices.length / 2), path).toBeGreaterThanOrEqual(rig.contours.holes.length > 0 ? 12 : 20);
     }
     const rig = buildRig(await loadPicture(drawingPath('char1', 'texture.png')));
     const large = refineMesh(rig.mesh, { density: 2.7 });

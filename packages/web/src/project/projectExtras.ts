@@ -1,5 +1,5 @@
 /**
- * What a project keeps besides the document's snapshot: the pipeline switches (Holes, Inner lines, Pieces, specks),
+ * What a project keeps besides the document's snapshot: the pipeline switches (Holes, open contacts, Inner lines, Pieces, specks),
  * the pieces' attachments and the depth order of cut parts the user changed, mapped between the editor's forms
  * (merged-rig ids, per-triangle layers) and the file's (per-piece ids as in the rig JSON, points in image pixels).
  */
@@ -13,6 +13,7 @@ import { defaultLayers } from '../tools/cut/cutActions.ts';
 /** The pipeline switches a rig is built with (the page's checkboxes; core's `RigOptions` of the same names). */
 export interface PipelineSettings {
   readonly holes: boolean;
+  readonly openContacts: boolean;
   readonly innerLines: boolean;
   readonly pieces: boolean;
   readonly minPieceArea: number;
@@ -26,7 +27,7 @@ export type SavedLayer = [number, number, number];
 
 /** The switches of a project's rig settings, absent ones at the pipeline's defaults. */
 export function settingsOfProject(rig: Project['rig']): PipelineSettings {
-  return { holes: rig.holes ?? false, innerLines: rig.innerLines ?? true, pieces: rig.pieces ?? false, minPieceArea: rig.minPieceArea ?? 0.02 };
+  return { holes: rig.holes ?? false, openContacts: rig.openContacts ?? false, innerLines: rig.innerLines ?? true, pieces: rig.pieces ?? false, minPieceArea: rig.minPieceArea ?? 0.02 };
 }
 
 /** The switches a pipeline uses now (the worker's pipeline has them as fields); only those it has. */
@@ -34,6 +35,7 @@ export function pipelineSettingsOf(pipeline: PipelineService): Partial<PipelineS
   const p = pipeline as PipelineService & Partial<PipelineSettings>;
   const out: { -readonly [K in keyof PipelineSettings]?: PipelineSettings[K] } = {};
   if (typeof p.holes === 'boolean') out.holes = p.holes;
+  if (typeof p.openContacts === 'boolean') out.openContacts = p.openContacts;
   if (typeof p.innerLines === 'boolean') out.innerLines = p.innerLines;
   if (typeof p.pieces === 'boolean') out.pieces = p.pieces;
   if (typeof p.minPieceArea === 'number') out.minPieceArea = p.minPieceArea;

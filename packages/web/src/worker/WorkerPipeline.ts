@@ -21,6 +21,8 @@ export class WorkerPipeline implements PipelineService {
   lastMs = 0;
   /** Whether the pipeline honours the character's holes (the Holes setting); applies from the next request. */
   holes = true;
+  /** Whether small holes where two parts touch are opened into the outline (core's `openContacts`); from the next request. */
+  openContacts = true;
   /** Whether a drawing's inner lines are used as cuts (the Inner lines setting); applies from the next request. */
   innerLines = true;
   /** Whether every piece is rigged, merged into one rig (the Pieces setting); applies from the next request. */
@@ -67,7 +69,7 @@ export class WorkerPipeline implements PipelineService {
     const f = this.fresh.get(pictureId);
     this.fresh.delete(pictureId);
     const req: WorkerRequest = {
-      type: 'picture', id: this.nextId++, pictureId, detail, holes: this.holes, bitmap: f?.bitmap, fullWidth: f?.width, fullHeight: f?.height,
+      type: 'picture', id: this.nextId++, pictureId, detail, holes: this.holes, openContacts: this.openContacts, bitmap: f?.bitmap, fullWidth: f?.width, fullHeight: f?.height,
       cuts: cuts ?? [], innerLines: this.innerLines, pieces: this.pieces, minPieceArea: this.minPieceArea,
     };
     return this.send(req, f ? [f.bitmap] : []);
@@ -76,7 +78,7 @@ export class WorkerPipeline implements PipelineService {
   rigForStroke(points: Float64Array, width: number, height: number, detail: number, cuts?: readonly Float64Array[]): Promise<RigData> {
     // Copy: the document keeps its own points for re-runs.
     const copy = points.slice();
-    return this.send({ type: 'stroke', id: this.nextId++, points: copy, width, height, detail, holes: this.holes, cuts: cuts ?? [] }, [copy.buffer]);
+    return this.send({ type: 'stroke', id: this.nextId++, points: copy, width, height, detail, holes: this.holes, openContacts: this.openContacts, cuts: cuts ?? [] }, [copy.buffer]);
   }
 
   private send(req: WorkerRequest, transfer: Transferable[]): Promise<RigData> {

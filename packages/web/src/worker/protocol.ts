@@ -15,6 +15,8 @@ export type WorkerRequest =
       readonly detail: number;
       /** Honour the character's holes (core's `RigOptions.holes`). */
       readonly holes?: boolean;
+      /** Open small holes where two parts touch into the outline (core's `RigOptions.openContacts`, default true). */
+      readonly openContacts?: boolean;
       /** Cut strokes `[x0, y0, ...]` in full-resolution picture pixels (core's `RigOptions.cuts`). */
       readonly cuts?: readonly Float64Array[];
       /** Use a drawing's inner lines as cuts (core's `RigOptions.innerLines`, default true). */
@@ -31,6 +33,7 @@ export type WorkerRequest =
       readonly height: number;
       readonly detail: number;
       readonly holes?: boolean;
+      readonly openContacts?: boolean;
       readonly cuts?: readonly Float64Array[];
     };
 

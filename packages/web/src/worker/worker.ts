@@ -39,14 +39,14 @@ function rigOfPicture(req: Extract<WorkerRequest, { type: 'picture' }>) {
   if (!entry) throw { code: 'INTERNAL', message: `picture ${req.pictureId} is not known to the worker` };
   const cuts = (req.cuts ?? []).map((cut) => toAnalysis(cut, entry.picture.width / entry.fullWidth, entry.picture.height / entry.fullHeight));
   const pieces = req.pieces ? { pieces: true, minPieceArea: req.minPieceArea } : {};
-  const rig = buildRig(entry.picture, { detail: req.detail, holes: req.holes ?? true, cuts, innerLines: req.innerLines ?? true, ...pieces });
+  const rig = buildRig(entry.picture, { detail: req.detail, holes: req.holes ?? true, openContacts: req.openContacts ?? true, cuts, innerLines: req.innerLines ?? true, ...pieces });
   // Opaque pictures need the paper behind a part that moves away; alpha pictures are clear already.
   const fill = rig.source === 'alpha' ? null : fillBehind(entry.picture, rig.polygon.points, otherPolygons(rig), hiddenPartsOf(rig));
   return { rig: piecesRigData(rig, (r) => scaleRig(r, entry.fullWidth, entry.fullHeight, entry.background)), fill };
 }
 
 function rigOfStroke(req: Extract<WorkerRequest, { type: 'stroke' }>) {
-  const rig = buildRigFromStroke(req.points, req.width, req.height, { detail: req.detail, holes: req.holes ?? true, cuts: req.cuts ?? [] });
+  const rig = buildRigFromStroke(req.points, req.width, req.height, { detail: req.detail, holes: req.holes ?? true, openContacts: req.openContacts ?? true, cuts: req.cuts ?? [] });
   return scaleRig(rig, req.width, req.height, [255, 255, 255]);
 }
 
