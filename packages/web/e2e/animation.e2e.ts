@@ -191,6 +191,8 @@ describe('animation in the editor', () => {
     for (const t of tries) {
       await page.setInputFiles('#file', { name: t.name, mimeType: 'application/json', buffer: Buffer.from(t.text) });
       await page.locator('#error').waitFor({ state: 'visible', timeout: 5000 });
+      // The message is filled in once the file is read (once it was still empty when the box showed).
+      await page.waitForFunction(() => (document.getElementById('error-text')?.textContent ?? '') !== '', undefined, { timeout: 5000 });
       const text = (await page.locator('#error-text').textContent())!;
       expect(text, t.name).toMatch(/cannot be opened as a Hone project/);
       expect(text, t.name).toMatch(t.words);
@@ -199,6 +201,7 @@ describe('animation in the editor', () => {
       expect(await hone('picture')).toEqual(picture);
       expect(await hone('undoCount')).toBe(undo);
       await page.click('#error-close');
+      await page.locator('#error').waitFor({ state: 'hidden', timeout: 5000 });
     }
     // The good file opens (Open accepts .hone.json).
     await page.setInputFiles('#file', { name: 'mine.hone.json', mimeType: 'application/json', buffer: Buffer.from(savedText) });
@@ -266,9 +269,13 @@ describe('animation in the editor', () => {
       return { x: joints[base].x + t * (Math.cos(a) * dx - Math.sin(a) * dy), y: joints[base].y + t * (Math.sin(a) * dx + Math.cos(a) * dy) };
     };
     await dragTo(joints[hand], around(-25, 0.8));
+    await frame();
     await setKey();
     await page.evaluate(() => window.__hone.setTime(1));
+    // Drawn at the new time before the second drag grabs the hand (a drag pressed on a stale frame missed it once).
+    await frame();
     await dragTo((await skeletonNow()).joints[hand], around(25, 0.8));
+    await frame();
     await setKey();
     const a = (await page.evaluate(() => window.__hone.animation))! as unknown as { ikTargets: { id: number; keys: { time: number; x: number; y: number }[] }[] };
     expect(a.ikTargets.map((t) => t.id)).toEqual([hand]);
