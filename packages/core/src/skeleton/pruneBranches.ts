@@ -125,16 +125,18 @@ export function pruneBranches(
     const links = linkOutline(meshInfo.mesh);
     mergeFlatEnds(axis, meshInfo.mesh, links, branches, incident, degree);
     const corner = (path: readonly number[]) => cornerScore(axis, meshInfo, links, path, outline);
+    /** Whether another live branch at the twig's branch point is a part: not a terminal twig into a corner. */
+    const partBeside = (path: readonly number[]) =>
+      (incident.get(path[0]) ?? []).some((id) => {
+        if (!branches[id].alive) return false;
+        const other = terminalPath(branches[id], degree);
+        if (other === null) return true;
+        return other[other.length - 1] !== path[path.length - 1] && !(corner(other) < 1);
+      });
+    // A branch point whose every branch is a corner (a lone triangle) has no part to keep: it is left whole.
     pruneWhere((path) => {
       const score = corner(path);
-      if (!(score < 1)) return score;
-      // A branch point whose every branch is a corner (a lone triangle) has no part to keep: leave it whole.
-      const end = path[path.length - 1];
-      for (const id of incident.get(path[0]) ?? []) {
-        const other = terminalPath(branches[id], degree);
-        if (branches[id].alive && (other === null || (other[0] === path[0] && other[other.length - 1] !== end && !(corner(other) < 1)))) return score;
-      }
-      return Infinity;
+      return score < 1 && !partBeside(path) ? Infinity : score;
     });
   }
   return degree;

@@ -96,6 +96,15 @@ describe('a corner of the body is no part', () => {
     expect(failures).toEqual([]);
   }, 120_000);
 
+  it('a shape that is all corners (a blunt three-pointed star, nearly a triangle) keeps an end in each: no part to keep them off', () => {
+    const corners: Point[] = [];
+    for (let i = 0; i < 6; i++) {
+      const [a, r] = [0.3 + (i * Math.PI) / 3, i % 2 ? 0.7 * 150 : 150];
+      corners.push([250 + r * Math.cos(a), 250 + r * Math.sin(a)]);
+    }
+    expect(endJoints(paintShapes({ width: 500, height: 500, capsules: [], polygons: [corners] }))).toHaveLength(3);
+  });
+
   it('a thick V ends at its two tops, not at its apex', () => {
     const failures: string[] = [];
     fc.assert(
