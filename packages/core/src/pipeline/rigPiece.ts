@@ -44,12 +44,21 @@ export function rigPiece(contours: ContourSet, options: RigOptions, timings?: Ri
   const placed = placeCuts(simplifyContour(contours.outer, { detail }), options.cuts ?? [], options.cutSnap === undefined ? {} : { snap: options.cutSnap });
   const traced = options.holes === false ? [] : candidateHoles(placed.polygon, contours.holes, detail, options.minHoleArea ?? defaultMinHoleArea);
   // Small holes where two parts touch are opened into the outline, so each part keeps its own limb (`openContactHoles`).
-  const opened = options.openContacts === false || traced.length === 0 ? null : openContactHoles(placed.polygon, traced, placed.holes);
-  const polygon = opened ? opened.polygon : placed.polygon;
-  const kept = opened ? opened.holes : traced;
-  const candidates = placed.holes.length ? [...kept, ...placed.holes] : kept;
+  let opened = options.openContacts === false || traced.length === 0 ? null : openContactHoles(placed.polygon, traced, placed.holes);
+  if (opened && opened.bridges.length === 0) opened = null;
   t = lapTime(timings, 'contour', t);
-  const { holes, triangulated } = triangulateHoles(polygon, candidates);
+  let polygon = opened ? opened.polygon : placed.polygon;
+  let triangulation: ReturnType<typeof triangulateHoles>;
+  try {
+    const kept = opened ? opened.holes : traced;
+    triangulation = triangulateHoles(polygon, placed.holes.length ? [...kept, ...placed.holes] : kept);
+  } catch (error) {
+    // Safety net: a joined polygon the CDT cannot take is dropped, and the holes are kept as they were.
+    if (!opened || !isHoneError(error) || error.code !== 'TRIANGULATION_FAILED') throw error;
+    polygon = placed.polygon;
+    triangulation = triangulateHoles(polygon, placed.holes.length ? [...traced, ...placed.holes] : traced);
+  }
+  const { holes, triangulated } = triangulation;
   const mesh = classifyTriangles(triangulated);
   t = lapTime(timings, 'triangulate', t);
   const axis = extractChordalAxis(mesh);

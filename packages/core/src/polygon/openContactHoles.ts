@@ -1,16 +1,19 @@
 import type { Contour } from '../types.ts';
 import { signedArea } from '../math/polygonArea.ts';
 import { segmentsIntersect } from '../math/segmentsIntersect.ts';
-import { checkSimplePolygon } from '../check/checkSimplePolygon.ts';
 
 /** Largest contact hole, as a fraction of the outer polygon's area: 1 % (the shared sprites' are 0.14–0.49 %). */
 const MAX_HOLE_AREA = 0.01;
+/** More small holes than this in one piece are a pattern (lace, a net, a perforated shield), not contacts: none is opened. */
+const MAX_CONTACTS = 8;
 /** Sharpest-turn threshold of a notch of the outer outline: it turns inwards by at least 40°. */
 const MIN_NOTCH_TURN = (40 * Math.PI) / 180;
 /** How far along the outline each way a vertex's turn is measured, pixels (a pixel step's jag is no notch). */
 const TURN_REACH = 4;
 /** Longest bridge, as a multiple of the hole's distance to the outer polygon (its nearest vertex, notch or not). */
 const MAX_BRIDGE = 1.5;
+/** Most bridges tried per hole, nearest first. */
+const MAX_TRIES = 8;
 /** Width of the opened bridge, pixels: the gap between its two sides (1 px left the deformation mesh slivers of 5°; 2 px, 16°). */
 const BRIDGE_WIDTH = 2;
 
@@ -34,12 +37,14 @@ export interface OpenedHoles {
  * lost an end joint so). Filling the hole instead fuses the parts. Two convex parts that touch make a notch of
  * the outer outline where their outlines meet; the contact lies between that notch and the hole.
  * A hole is opened when:
- * - its area is at most `MAX_HOLE_AREA` of the outer polygon's (a ring's hole, an arm on the hip, stay holes);
- * - a notch of the outer polygon (a vertex whose outline turns inwards by `MIN_NOTCH_TURN` or more, measured over
- *   `TURN_REACH` pixels each way) lies within `MAX_BRIDGE` times the hole's distance to the outer polygon of a hole
- *   vertex: the notch is about as near the hole as the outline is anywhere (the contact is where the parts meet; an
- *   eye's hole lies nearer the head's rim than the neck's notch); the nearest such pair is the bridge;
- * - the bridge crosses no ring, and the joined polygon is simple.
+ * - its area is at most `MAX_HOLE_AREA` of the outer polygon's (a ring's hole, an arm on the hip, stay holes), and
+ *   the piece has at most `MAX_CONTACTS` such small holes (more are a pattern);
+ * - a notch of the input outline (a vertex whose outline turns inwards by `MIN_NOTCH_TURN` or more, measured over
+ *   `TURN_REACH` pixels each way; each notch serves one hole, and a bridge's own mouth is none) lies within
+ *   `MAX_BRIDGE` times the hole's distance to the outer polygon of a hole vertex: the notch is about as near the
+ *   hole as the outline is anywhere (the contact is where the parts meet; an eye's hole lies nearer the head's rim
+ *   than the neck's notch); the nearest such pair is the bridge (of the `MAX_TRIES` nearest, the first that fits);
+ * - the bridge's two sides cross no edge of any ring.
  * The bridge is `BRIDGE_WIDTH` wide: its notch vertex and hole vertex are each split in two, half the width to
  * either side of it, and the polygon runs from the notch to the hole, round the hole, and back.
  *
@@ -51,50 +56,106 @@ export interface OpenedHoles {
  * @example openContactHoles(polygon, holes).holes.length // one fewer per hole between touching parts
  */
 export function openContactHoles(polygon: Contour, holes: readonly Contour[], obstacles: readonly Contour[] = []): OpenedHoles {
+  const area = signedArea(polygon.points);
+  const small = holes.map((h) => Math.abs(signedArea(h.points)) <= MAX_HOLE_AREA * area);
+  const count = small.filter(Boolean).length;
+  if (count === 0 || count > MAX_CONTACTS) return { polygon, holes: [...holes], bridges: [] };
   let outer = polygon.points;
+  const n = outer.length >> 1;
+  let notches = new Uint8Array(n);
+  for (let i = 0; i < n; i++) notches[i] = turnAt(outer, i) <= -MIN_NOTCH_TURN ? 1 : 0;
   const kept: Contour[] = [];
   const bridges: Float64Array[] = [];
-  const area = signedArea(outer);
   for (let k = 0; k < holes.length; k++) {
-    const hole = holes[k].points;
     const others = [...kept, ...holes.slice(k + 1), ...obstacles].map((h) => h.points);
-    const joined = Math.abs(signedArea(hole)) <= MAX_HOLE_AREA * area ? bridgeHole(outer, hole, others) : null;
+    const joined = small[k] ? bridgeHole(outer, notches, holes[k].points, others) : null;
     if (joined === null) {
       kept.push(holes[k]);
       continue;
     }
     outer = joined.points;
+    notches = joined.notches;
     bridges.push(joined.bridge);
   }
   return { polygon: bridges.length ? { points: outer } : polygon, holes: kept, bridges };
 }
 
-/** The outer ring joined to the hole by the shortest bridge from a notch, or null when there is none. */
-function bridgeHole(outer: Float64Array, hole: Float64Array, others: readonly Float64Array[]): { points: Float64Array; bridge: Float64Array } | null {
+/** The outer ring joined to the hole by the shortest bridge from a notch, with its notch flags; null when there is none. */
+function bridgeHole(outer: Float64Array, notches: Uint8Array, hole: Float64Array, others: readonly Float64Array[]) {
   const n = outer.length >> 1;
   const m = hole.length >> 1;
+  const distance = (i: number, j: number) => Math.hypot(outer[2 * i] - hole[2 * j], outer[2 * i + 1] - hole[2 * j + 1]);
   let nearest = Infinity;
+  for (let i = 0; i < n; i++) for (let j = 0; j < m; j++) nearest = Math.min(nearest, distance(i, j));
   const pairs: [number, number, number][] = [];
   for (let i = 0; i < n; i++) {
-    const notch = turnAt(outer, i) <= -MIN_NOTCH_TURN;
+    if (!notches[i]) continue;
     for (let j = 0; j < m; j++) {
-      const d = Math.hypot(outer[2 * i] - hole[2 * j], outer[2 * i + 1] - hole[2 * j + 1]);
-      nearest = Math.min(nearest, d);
-      if (notch) pairs.push([d, i, j]);
+      const d = distance(i, j);
+      if (d <= MAX_BRIDGE * nearest) pairs.push([d, i, j]);
     }
   }
-  pairs.splice(0, pairs.length, ...pairs.filter(([d]) => d <= MAX_BRIDGE * nearest));
   pairs.sort((p, q) => p[0] - q[0]);
-  for (const [, i, j] of pairs) {
-    if (crossesRing(outer, i, hole, j, [outer, hole, ...others])) continue;
+  for (const [, i, j] of pairs.slice(0, MAX_TRIES)) {
     for (const side of [1, -1]) {
-      const points = join(outer, i, hole, j, side);
-      if (checkSimplePolygon(points).length === 0 && !others.some((ring) => touchesRing(points, ring))) {
-        return { points, bridge: Float64Array.of(outer[2 * i], outer[2 * i + 1], hole[2 * j], hole[2 * j + 1]) };
-      }
+      const sides = bridgeSides(outer, i, hole, j, side);
+      if (sides.some((s) => crossesAny(s, outer, i, hole, j, others)) || !connectorsClear(outer, i, hole, j, sides)) continue;
+      const points = join(outer, i, hole, j, sides);
+      // The notch is used; the bridge's mouth and the hole's vertices are no notches.
+      const flags = new Uint8Array(points.length >> 1);
+      flags.set(notches.subarray(0, i), 0);
+      flags.set(notches.subarray(i + 1), i + m + 2 + 1);
+      return { points, notches: flags, bridge: Float64Array.of(outer[2 * i], outer[2 * i + 1], hole[2 * j], hole[2 * j + 1]) };
     }
   }
   return null;
+}
+
+type Segment = [number, number, number, number];
+
+/**
+ * The bridge's two sides, each from the notch to the hole: outer vertex i and hole vertex j moved half `BRIDGE_WIDTH`
+ * to the `side` of the bridge (first) and to the other (second).
+ */
+function bridgeSides(outer: Float64Array, i: number, hole: Float64Array, j: number, side: number): [Segment, Segment] {
+  const [ox, oy, hx, hy] = [outer[2 * i], outer[2 * i + 1], hole[2 * j], hole[2 * j + 1]];
+  const length = Math.hypot(hx - ox, hy - oy) || 1;
+  const [nx, ny] = [(-(hy - oy) / length) * (side * BRIDGE_WIDTH) / 2, ((hx - ox) / length) * (side * BRIDGE_WIDTH) / 2];
+  return [[ox + nx, oy + ny, hx + nx, hy + ny], [hx - nx, hy - ny, ox - nx, oy - ny]];
+}
+
+/**
+ * True when a bridge side, or the edge joining it to the ring it leaves, meets an edge of a ring: the outer ring and
+ * the hole without their edges at the split vertices (replaced by the joined polygon's), and the other rings whole.
+ */
+function crossesAny([ax, ay, bx, by]: Segment, outer: Float64Array, i: number, hole: Float64Array, j: number, others: readonly Float64Array[]): boolean {
+  const rings: [Float64Array, number][] = [[outer, i], [hole, j], ...others.map((r): [Float64Array, number] => [r, -1])];
+  for (const [ring, skip] of rings) {
+    const count = ring.length >> 1;
+    for (let e = 0; e < count; e++) {
+      const f = (e + 1) % count;
+      if (e === skip || f === skip) continue;
+      if (segmentsIntersect(ax, ay, bx, by, ring[2 * e], ring[2 * e + 1], ring[2 * f], ring[2 * f + 1])) return true;
+    }
+  }
+  return false;
+}
+
+/**
+ * True when the four short edges that join the bridge to the rings (outer[i−1] → i′, i″ → outer[i+1], j′ → hole[j+1],
+ * hole[j−1] → j″) each stay clear of the bridge's other side: false for the wrong `side`, whose copies swap places.
+ */
+function connectorsClear(outer: Float64Array, i: number, hole: Float64Array, j: number, [first, second]: [Segment, Segment]): boolean {
+  const [n, m] = [outer.length >> 1, hole.length >> 1];
+  const [a, b] = [(i + n - 1) % n, (i + 1) % n];
+  const [c, d] = [(j + 1) % m, (j + m - 1) % m];
+  const clear = (x0: number, y0: number, x1: number, y1: number, s: Segment) => !segmentsIntersect(x0, y0, x1, y1, ...s);
+  return (
+    clear(outer[2 * a], outer[2 * a + 1], first[0], first[1], second) &&
+    clear(second[2], second[3], outer[2 * b], outer[2 * b + 1], first) &&
+    clear(first[2], first[3], hole[2 * c], hole[2 * c + 1], second) &&
+    clear(hole[2 * d], hole[2 * d + 1], second[0], second[1], first)
+  );
 }
 
 /** Signed turn of the ring at vertex i (radians; positive turns left, convex for a positive ring), from the points `TURN_REACH` pixels along it each way. */
@@ -116,55 +177,24 @@ function turnAt(ring: Float64Array, i: number): number {
   return Math.atan2(ux * vy - uy * vx, ux * vx + uy * vy);
 }
 
-/** True when the segment from outer vertex i to hole vertex j meets an edge of a ring other than at its own two ends. */
-function crossesRing(outer: Float64Array, i: number, hole: Float64Array, j: number, rings: readonly Float64Array[]): boolean {
-  const [ax, ay, bx, by] = [outer[2 * i], outer[2 * i + 1], hole[2 * j], hole[2 * j + 1]];
-  for (const ring of rings) {
-    const count = ring.length >> 1;
-    for (let e = 0; e < count; e++) {
-      const f = (e + 1) % count;
-      const [cx, cy, dx, dy] = [ring[2 * e], ring[2 * e + 1], ring[2 * f], ring[2 * f + 1]];
-      const sharesEnd = (cx === ax && cy === ay) || (dx === ax && dy === ay) || (cx === bx && cy === by) || (dx === bx && dy === by);
-      if (!sharesEnd && segmentsIntersect(ax, ay, bx, by, cx, cy, dx, dy)) return true;
-    }
-  }
-  return false;
-}
-
-/** True when an edge of ring a meets an edge of ring b. */
-function touchesRing(a: Float64Array, b: Float64Array): boolean {
-  const [n, m] = [a.length >> 1, b.length >> 1];
-  for (let e = 0; e < n; e++) {
-    const f = (e + 1) % n;
-    for (let g = 0; g < m; g++) {
-      const h = (g + 1) % m;
-      if (segmentsIntersect(a[2 * e], a[2 * e + 1], a[2 * f], a[2 * f + 1], b[2 * g], b[2 * g + 1], b[2 * h], b[2 * h + 1])) return true;
-    }
-  }
-  return false;
-}
-
 /**
- * The outer ring with the hole spliced in at outer vertex i and hole vertex j: … outer[i−1], i′, j′, hole[j+1] … hole[j−1],
- * j″, i″, outer[i+1] …, where ′ and ″ lie half `BRIDGE_WIDTH` to either side of the bridge (`side` picks which is which).
+ * The outer ring with the hole spliced in at outer vertex i and hole vertex j: … outer[i−1], i′, j′, hole[j+1] …
+ * hole[j−1], j″, i″, outer[i+1] …, where i′ j′ is the bridge's first side and j″ i″ its second.
  */
-function join(outer: Float64Array, i: number, hole: Float64Array, j: number, side: number): Float64Array {
+function join(outer: Float64Array, i: number, hole: Float64Array, j: number, [first, second]: [Segment, Segment]): Float64Array {
   const [n, m] = [outer.length >> 1, hole.length >> 1];
-  const [ox, oy, hx, hy] = [outer[2 * i], outer[2 * i + 1], hole[2 * j], hole[2 * j + 1]];
-  const length = Math.hypot(hx - ox, hy - oy) || 1;
-  const [nx, ny] = [(-(hy - oy) / length) * (side * BRIDGE_WIDTH) / 2, ((hx - ox) / length) * (side * BRIDGE_WIDTH) / 2];
-  const out = new Float64Array(2 * (n + m + 3));
+  const out = new Float64Array(2 * (n + m + 2));
   let w = 0;
   const put = (x: number, y: number) => {
     out[w++] = x;
     out[w++] = y;
   };
   for (let k = 0; k < i; k++) put(outer[2 * k], outer[2 * k + 1]);
-  put(ox + nx, oy + ny);
-  put(hx + nx, hy + ny);
+  put(first[0], first[1]);
+  put(first[2], first[3]);
   for (let c = 1; c < m; c++) put(hole[2 * ((j + c) % m)], hole[2 * ((j + c) % m) + 1]);
-  put(hx - nx, hy - ny);
-  put(ox - nx, oy - ny);
+  put(second[0], second[1]);
+  put(second[2], second[3]);
   for (let k = i + 1; k < n; k++) put(outer[2 * k], outer[2 * k + 1]);
-  return out.slice(0, w);
+  return out;
 }

@@ -63,7 +63,23 @@ describe('openContactHoles', () => {
     expect(rig.holes).toHaveLength(1);
   });
 
-  it('leaves the polygon as it is when no hole qualifies, and never opens a hole across another ring', () => {
+  it('a pattern of small holes (a perforated body, more than eight) is no set of contacts: every hole is kept', () => {
+    // A disc with 24 spokes (notches all round) and a grid of 3 × 3 px holes, some beside the notches.
+    const capsules: [number, number, number, number, number][] = [[300, 300, 300, 300, 200]];
+    for (let a = 0; a < 24; a++) capsules.push([300, 300, 300 + 260 * Math.cos((a * Math.PI) / 12), 300 + 260 * Math.sin((a * Math.PI) / 12), 12]);
+    const picture = paintShapes({ width: 600, height: 600, capsules });
+    for (let y = 110; y < 490; y += 14) {
+      for (let x = 110; x < 490; x += 14) {
+        if (Math.hypot(x - 300, y - 300) > 190) continue;
+        for (let dy = 0; dy < 3; dy++) for (let dx = 0; dx < 3; dx++) picture.data.set([255, 255, 255, 255], 4 * ((y + dy) * 600 + x + dx));
+      }
+    }
+    const kept = buildRig(picture, { openContacts: false }).holes.length;
+    expect(kept).toBeGreaterThan(500);
+    expect(buildRig(picture).holes).toHaveLength(kept);
+  });
+
+  it('leaves the polygon, the very same object, as it is when no hole qualifies (a square has no notch)', () => {
     const polygon = { points: Float64Array.of(0, 0, 100, 0, 100, 100, 0, 100) };
     // Clockwise on screen is positive; holes run the other way.
     const hole = { points: Float64Array.of(40, 40, 40, 60, 60, 60, 60, 40) };
