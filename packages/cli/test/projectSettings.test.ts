@@ -67,7 +67,9 @@ describe('hone project: switches, attachments, part depths', () => {
     expect((await hone('project', holed, '--holes', '--motion', 'wave', '-o', made)).code).toBe(0);
     const project = parseProject(readFileSync(made, 'utf8'));
     const picture = projectPicture(project);
-    const withHoles = buildRig(picture, { detail: project.rig.detail, holes: true }).skeleton.bones.length / 2;
+    // The project records no open-contacts switch, so it is rebuilt with the hole kept (as files before the switch).
+    expect(project.rig.openContacts).toBeUndefined();
+    const withHoles = buildRig(picture, { detail: project.rig.detail, holes: true, openContacts: false }).skeleton.bones.length / 2;
     const without = buildRig(picture, { detail: project.rig.detail, holes: false }).skeleton.bones.length / 2;
     expect(project.animation!.boneCount).toBe(withHoles);
     // Not the same skeleton, so an export that ignored the switch would refuse the animation.

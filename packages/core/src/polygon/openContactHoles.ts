@@ -46,7 +46,10 @@ export interface OpenedHoles {
  *   than the neck's notch); the nearest such pair is the bridge (of the `MAX_TRIES` nearest, the first that fits);
  * - the bridge's two sides cross no edge of any ring.
  * The bridge is `BRIDGE_WIDTH` wide: its notch vertex and hole vertex are each split in two, half the width to
- * either side of it, and the polygon runs from the notch to the hole, round the hole, and back.
+ * either side of it, and the polygon runs from the notch to the hole, round the hole, and back. Moving the two
+ * vertices shifts the outline next to them by up to half the width over one edge each way: a pixel on the pipeline's
+ * evenly resampled polygons. (Cutting the copies out along the outline instead keeps it exactly, but leaves them a
+ * fraction of a pixel from the next vertex on a small hole: deformation-mesh slivers of 2°.)
  *
  * Hand-written: no library does this; it is this project's addition to the paper, which ignores holes.
  * @param polygon The simplified outer polygon (`[x0, y0, ...]`, image pixels, positive `signedArea`).

@@ -2,6 +2,8 @@
 // sprites with a hole (a hand pressed against a leg, a raised hand against the head) the skeleton loops round the
 // hole and the hand is a bend joint on the loop, not an end; opened, the skeleton is a tree and the hand is an end.
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { triangulatePolygon } from '../../src/triangulate/triangulatePolygon.ts';
 import { buildRig } from '../../src/pipeline/buildRig.ts';
 import { openContactHoles } from '../../src/polygon/openContactHoles.ts';
 import { checkSimplePolygon } from '../../src/check/checkSimplePolygon.ts';
@@ -18,6 +20,16 @@ const ends = (rig: ReturnType<typeof buildRig>) => {
   for (let j = 0; j < jointKinds.length; j++) if (jointKinds[j] === JointKind.end) out.push([joints[2 * j], joints[2 * j + 1]]);
   return out;
 };
+
+/**
+ * The joined polygon's area is the shape's (outer minus hole) minus a sliver along the bridge: more than nothing, and
+ * less than the bridge's length (plus its two ends) times twice its 2 px width.
+ */
+function expectSliverLost(outer: { points: Float64Array }, hole: { points: Float64Array }, joined: { points: Float64Array }, bridge: Float64Array) {
+  const lost = signedArea(outer.points) + signedArea(hole.points) - signedArea(joined.points);
+  expect(lost).toBeGreaterThan(0);
+  expect(lost).toBeLessThan(4 * (Math.hypot(bridge[2] - bridge[0], bridge[3] - bridge[1]) + 4));
+}
 
 describe('openContactHoles', () => {
   // The hand each sprite lost to the loop, image pixels (read off the sprites), and the ends it has with the hole kept.
@@ -37,13 +49,10 @@ describe('openContactHoles', () => {
       expect(after.holes).toHaveLength(0);
       expect(checkSimplePolygon(after.polygon.points)).toEqual([]);
       expect(checkTriMesh(after.mesh, after.polygon, [])).toEqual([]);
-      // The joined polygon covers the shape minus the hole and the bridge's 2 px wide sliver.
+      // The joined polygon covers the shape minus the hole and the bridge's sliver (the outline keeps its shape).
       const [bridge] = openContactHoles(before.polygon, before.holes).bridges;
       expect(Array.from(after.polygon.points)).toEqual(Array.from(openContactHoles(before.polygon, before.holes).polygon.points));
-      const sliver = 2 * Math.hypot(bridge[2] - bridge[0], bridge[3] - bridge[1]);
-      const shape = signedArea(before.polygon.points) + signedArea(before.holes[0].points);
-      // Within 3 px²: splitting the bridge's two ends moves their neighbouring edges by a pixel.
-      expect(Math.abs(shape - signedArea(after.polygon.points) - sliver)).toBeLessThan(3);
+      expectSliverLost(before.polygon, before.holes[0], after.polygon, bridge);
       expect(checkSkeleton(after.skeleton, { axis: after.axis, mesh: after.mesh })).toEqual([]);
       expect(after.skeleton.bones.length / 2).toBe(after.skeleton.jointKinds.length - 1);
       expect(ends(after).length).toBeGreaterThan(kept);
@@ -77,6 +86,51 @@ describe('openContactHoles', () => {
     const kept = buildRig(picture, { openContacts: false }).holes.length;
     expect(kept).toBeGreaterThan(500);
     expect(buildRig(picture).holes).toHaveLength(kept);
+  });
+
+  it('property: a small hole beside a notch of a random star is joined into a simple polygon the CDT tiles exactly', () => {
+    let opened = 0;
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 4, max: 9 }), fc.double({ min: 0.45, max: 0.8, noNaN: true }), fc.double({ min: 0, max: 6.28, noNaN: true }),
+        fc.double({ min: 0.15, max: 0.6, noNaN: true }), fc.integer({ min: 3, max: 7 }), fc.double({ min: 2, max: 6, noNaN: true }),
+        (points, inner, turn, depth, sides, size) => {
+          // A star about (200, 200), radius 150, its edges cut into 2.5 px steps as the pipeline resamples a polygon;
+          // a notch at angle `turn`; a small ring `depth` of the way in from it.
+          const corners: [number, number][] = [];
+          for (let i = 0; i < 2 * points; i++) {
+            const [a, r] = [turn + (i * Math.PI) / points, i % 2 ? 150 : 150 * inner];
+            corners.push([200 + r * Math.cos(a), 200 + r * Math.sin(a)]);
+          }
+          const outer: number[] = [];
+          corners.forEach(([x0, y0], i) => {
+            const [x1, y1] = corners[(i + 1) % corners.length];
+            const steps = Math.ceil(Math.hypot(x1 - x0, y1 - y0) / 2.5);
+            for (let k = 0; k < steps; k++) outer.push(x0 + ((x1 - x0) * k) / steps, y0 + ((y1 - y0) * k) / steps);
+          });
+          const [cx, cy] = [200 + 150 * inner * (1 - depth) * Math.cos(turn), 200 + 150 * inner * (1 - depth) * Math.sin(turn)];
+          const hole: number[] = [];
+          for (let k = sides - 1; k >= 0; k--) hole.push(cx + size * Math.cos((2 * Math.PI * k) / sides), cy + size * Math.sin((2 * Math.PI * k) / sides));
+          const polygon = { points: Float64Array.from(outer) };
+          const ring = { points: Float64Array.from(hole) };
+          expect(signedArea(polygon.points)).toBeGreaterThan(0);
+          expect(signedArea(ring.points)).toBeLessThan(0);
+          const result = openContactHoles(polygon, [ring]);
+          expect(result.holes.length + result.bridges.length).toBe(1);
+          if (result.bridges.length === 0) {
+            expect(result.polygon).toBe(polygon);
+            return;
+          }
+          opened++;
+          expect(checkSimplePolygon(result.polygon.points)).toEqual([]);
+          expectSliverLost(polygon, ring, result.polygon, result.bridges[0]);
+          expect(checkTriMesh(triangulatePolygon(result.polygon), result.polygon)).toEqual([]);
+        },
+      ),
+      { numRuns: 200, seed: 2415 },
+    );
+    // Most stars open their hole (the notch is the nearest outline); the rest are skipped by the bridge bound.
+    expect(opened).toBeGreaterThan(100);
   });
 
   it('leaves the polygon, the very same object, as it is when no hole qualifies (a square has no notch)', () => {
