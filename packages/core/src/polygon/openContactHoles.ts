@@ -105,9 +105,10 @@ function bridgeHole(outer: Float64Array, notches: Uint8Array, hole: Float64Array
       if (sides.some((s) => crossesAny(s, outer, i, hole, j, others)) || !connectorsClear(outer, i, hole, j, sides)) continue;
       const points = join(outer, i, hole, j, sides);
       // The notch is used; the bridge's mouth and the hole's vertices are no notches.
+      // `join` lays out outer[0 .. i), i′, j′, the hole's other m − 1 points, j″, i″, then outer(i .. n) from i + m + 3.
       const flags = new Uint8Array(points.length >> 1);
       flags.set(notches.subarray(0, i), 0);
-      flags.set(notches.subarray(i + 1), i + m + 2 + 1);
+      flags.set(notches.subarray(i + 1), i + m + 3);
       return { points, notches: flags, bridge: Float64Array.of(outer[2 * i], outer[2 * i + 1], hole[2 * j], hole[2 * j + 1]) };
     }
   }
@@ -128,8 +129,8 @@ function bridgeSides(outer: Float64Array, i: number, hole: Float64Array, j: numb
 }
 
 /**
- * True when a bridge side, or the edge joining it to the ring it leaves, meets an edge of a ring: the outer ring and
- * the hole without their edges at the split vertices (replaced by the joined polygon's), and the other rings whole.
+ * True when a bridge side meets an edge of a ring: the outer ring and the hole without their edges at the split
+ * vertices (replaced by the joined polygon's, checked by `connectorsClear`), and the other rings whole.
  */
 function crossesAny([ax, ay, bx, by]: Segment, outer: Float64Array, i: number, hole: Float64Array, j: number, others: readonly Float64Array[]): boolean {
   const rings: [Float64Array, number][] = [[outer, i], [hole, j], ...others.map((r): [Float64Array, number] => [r, -1])];
