@@ -43,6 +43,13 @@ describe('hone rig: holes (honoured by default, --no-holes fills them)', () => {
     expect(json.skeleton.bones).toHaveLength(json.skeleton.joints.length - 1);
     const ends = (rig: RigJson) => rig.skeleton.joints.filter((j) => j.kind === 'end').length;
     expect(ends(json)).toBe(ends(kept) + 1);
+    // The bridge is reported, from a contour point (the notch, split in two beside it) to the kept hole's ring.
+    expect(kept.contacts).toBeUndefined();
+    expect(json.contacts).toHaveLength(1);
+    const [ox, oy, hx, hy] = json.contacts![0];
+    const nearest = (ring: [number, number][], x: number, y: number) => Math.min(...ring.map(([u, v]) => Math.hypot(u - x, v - y)));
+    expect(nearest(json.contour, ox, oy)).toBeLessThan(1.5);
+    expect(nearest(kept.holes[0], hx, hy)).toBe(0);
   });
 
   it('holes are honoured by default: the same JSON as --holes', async () => {

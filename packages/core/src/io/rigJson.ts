@@ -50,6 +50,11 @@ export interface RigJson {
    * `[[x, y], ...]`; a notch's first point is its mouth on the contour (extension; absent when there is none).
    */
   cuts?: [number, number][][];
+  /**
+   * Where holes between touching parts were opened into the contour (extension; absent when none was): each bridge
+   * `[ox, oy, hx, hy]`, from the contour's notch to the hole it opened. The contour runs round each bridge.
+   */
+  contacts?: [number, number, number, number][];
   /** The character's other pieces (with `--pieces`), largest first, each laid out as the top level (extension). */
   pieces?: RigPieceJson[];
   /**

@@ -22,6 +22,7 @@ export function rigToJson(rig: Rig): RigJson {
     loopCuts: main.loopCuts,
   };
   if (rig.cuts?.length) json.cuts = rig.cuts.map(toPoints);
+  if (rig.contacts?.length) json.contacts = rig.contacts.map((c) => [round(c[0]), round(c[1]), round(c[2]), round(c[3])]);
   const others = (rig.pieces ?? []).slice(1);
   if (others.length > 0) json.pieces = others.map(pieceToJson);
   if (rig.attachments?.length) {

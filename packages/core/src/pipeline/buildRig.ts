@@ -81,6 +81,11 @@ export interface RigPiece {
   readonly area: number;
   /** The centre lines of the cuts made into this piece (`placeCuts`), `[x0, y0, ...]` image pixels each; empty without cuts. */
   readonly cuts: readonly Float64Array[];
+  /**
+   * The bridges that opened holes where two parts touch (`openContactHoles`), `[ox, oy, hx, hy]` image pixels each: from
+   * the outline's notch to the hole. Absent when none was opened.
+   */
+  readonly contacts?: readonly Float64Array[];
 }
 
 /**
@@ -167,8 +172,8 @@ export function buildRigFromStroke(
 
 function rigOf(width: number, height: number, source: Rig['source'], pieces: RigPiece[], mask: Mask | undefined): Rig {
   const main = pieces[0];
-  const { contours, polygon, holes, mesh, axis, skeleton, loopCuts, cuts } = main;
-  const rig: Rig = { width, height, source, contours, polygon, holes, mesh, axis, skeleton, loopCuts, cuts, pieces, attachments: [] };
+  const { contours, polygon, holes, mesh, axis, skeleton, loopCuts, cuts, contacts } = main;
+  const rig: Rig = { width, height, source, contours, polygon, holes, mesh, axis, skeleton, loopCuts, cuts, ...(contacts ? { contacts } : {}), pieces, attachments: [] };
   return mask ? { ...rig, mask } : rig;
 }
 

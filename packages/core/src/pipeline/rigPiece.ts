@@ -69,7 +69,8 @@ export function rigPiece(contours: ContourSet, options: RigOptions, timings?: Ri
   lapTime(timings, 'skeleton', t);
   // The cuts used: every notch, and the floating slits whose thin hole the CDT honoured.
   const cuts = placed.cuts.filter((cut) => !placed.holeCuts.includes(cut) || holes.includes(placed.holes[placed.holeCuts.indexOf(cut)]));
-  return { contours, polygon, holes, mesh, axis, skeleton, loopCuts, cuts, area: ringArea(polygon) - holes.reduce((sum, h) => sum + ringArea(h), 0) };
+  const contacts = opened && polygon === opened.polygon ? { contacts: opened.bridges } : {};
+  return { contours, polygon, holes, mesh, axis, skeleton, loopCuts, cuts, ...contacts, area: ringArea(polygon) - holes.reduce((sum, h) => sum + ringArea(h), 0) };
 }
 
 /** The simplified holes big enough to honour that share no point with the outer polygon or each other. */

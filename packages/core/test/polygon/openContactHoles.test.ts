@@ -53,6 +53,8 @@ describe('openContactHoles', () => {
       const [bridge] = openContactHoles(before.polygon, before.holes).bridges;
       expect(Array.from(after.polygon.points)).toEqual(Array.from(openContactHoles(before.polygon, before.holes).polygon.points));
       expectSliverLost(before.polygon, before.holes[0], after.polygon, bridge);
+      expect(before.contacts).toBeUndefined();
+      expect(after.contacts!.map((c) => Array.from(c))).toEqual([Array.from(bridge)]);
       expect(checkSkeleton(after.skeleton, { axis: after.axis, mesh: after.mesh })).toEqual([]);
       expect(after.skeleton.bones.length / 2).toBe(after.skeleton.jointKinds.length - 1);
       expect(ends(after).length).toBeGreaterThan(kept);
