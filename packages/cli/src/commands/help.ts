@@ -11,8 +11,8 @@ Usage:
       Holes are honoured (the skeleton loops round them; each loop is cut where it is thinnest, or at
       --loop-cut), except that a small hole where two parts touch (a hand against a leg) is opened into
       the outline, so each part keeps its own limb (--no-open-contacts keeps it a hole); --no-holes fills
-      them (the paper's outer-contour-only CDT); --pieces keeps every piece
-      above F (default 0.02) of the largest, each with its skeleton.
+      them (the paper's outer-contour-only CDT); --pieces keeps every piece above F (default 0.02) of the
+      largest, each with its skeleton.
   hone pick <rig.json> --at X,Y
       Which part a click at X,Y moves: {bone, pivot, tip, triangles, fallback}.
   hone pose <picture> --at X,Y --rotate DEG -o out.png [--smooth] [--mesh-out mesh.json] [--detail D] [--no-bends]
