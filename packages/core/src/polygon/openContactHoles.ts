@@ -6,8 +6,11 @@ import { segmentsIntersect } from '../math/segmentsIntersect.ts';
 const MAX_HOLE_AREA = 0.01;
 /** More small holes than this in one piece are a pattern (lace, a net, a perforated shield), not contacts: none is opened. */
 const MAX_CONTACTS = 8;
-/** Sharpest-turn threshold of a notch of the outer outline: it turns inwards by at least 40°. */
-const MIN_NOTCH_TURN = (40 * Math.PI) / 180;
+/**
+ * A notch of the outer outline turns inwards by at least 30° (the shared sprites' contacts turn 40–55° at the default
+ * detail, 31–38° at detail 0 and 0.25, where simplification blunts them).
+ */
+const MIN_NOTCH_TURN = (30 * Math.PI) / 180;
 /** How far along the outline each way a vertex's turn is measured, pixels (a pixel step's jag is no notch). */
 const TURN_REACH = 4;
 /** Longest bridge, as a multiple of the hole's distance to the outer polygon (its nearest vertex, notch or not). */

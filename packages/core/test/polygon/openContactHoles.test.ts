@@ -62,6 +62,17 @@ describe('openContactHoles', () => {
     });
   }
 
+  it('the three sprites open their contact at every detail level of the polygon (0, 0.25, 0.5, 0.75, 1)', async () => {
+    for (const { name } of sprites) {
+      const picture = await loadPicture(kenneyPath(name));
+      for (const detail of [0, 0.25, 0.5, 0.75, 1]) {
+        const rig = buildRig(picture, { detail });
+        expect([name, detail, rig.holes.length, rig.contacts?.length]).toEqual([name, detail, 0, 1]);
+        expect(rig.skeleton.bones.length / 2, `${name} at detail ${detail}`).toBe(rig.skeleton.jointKinds.length - 1);
+      }
+    }
+  });
+
   it('keeps a hole that is no contact: a small hole near a convex outline (no notch) and an arm on the hip (over 1 % of the shape)', () => {
     // A disc with a small hole (an eye, 0.3 % of the disc) 10 px inside its rim: near enough for a bridge, but the rim has no notch.
     const disc = paintShapes({ width: 200, height: 200, capsules: [[100, 100, 100, 100, 80]] });
