@@ -96,6 +96,12 @@ describe('project: settings, attachments and depth in the editor', () => {
     const plain = projectText({ picture: info, rig: null, pose: [], detail: 0.5 }, png, null, null);
     expect(await ed.openPicture(info, readProject(plain).restore)).toBe(true);
     expect({ holes: pipeline.holes, innerLines: pipeline.innerLines, pieces: pipeline.pieces }).toEqual({ holes: false, innerLines: true, pieces: false });
+    // A file from before the open-contacts switch is rebuilt without it; a picture opened next gets it back.
+    expect(pipeline.openContacts).toBe(false);
+    expect(pipeline.asked.at(-1)).toMatchObject({ openContacts: false });
+    expect(await ed.openPicture({ ...info, id: 3 })).toBe(true);
+    expect(pipeline.openContacts).toBe(true);
+    expect(pipeline.asked.at(-1)).toMatchObject({ openContacts: true });
     expect(ed.current.rig!.pieces).toBeUndefined();
     expect(() => readProject(plain.replace('"detail": 0.5', '"detail": 0.5, "pieces": "yes"'))).toThrow(/damaged: rig\.pieces/);
   });

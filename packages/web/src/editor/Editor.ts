@@ -300,12 +300,14 @@ export class Editor {
 
   /**
    * Opens a picture already registered with the pipeline under `picture.id`; `restore` (from a project) gives
-   * the detail, root, animation and pose to open it with.
+   * the detail, root, animation and pose to open it with. A picture opened without one gets contacts opened again
+   * (the default, which has no checkbox), whatever an older project opened before had switched off.
    */
   openPicture(picture: PictureInfo, restore?: Restore): Promise<boolean> {
     const detail = restore?.detail ?? this.doc.current.detail;
     const open = () => this.replaceRig(pictureJob(this.pipeline, picture, detail, restore));
-    return openWithSettings(this.pipeline, restore?.settings, open, () => Boolean(this.lastError));
+    const fresh = 'openContacts' in this.pipeline ? { openContacts: true } : undefined;
+    return openWithSettings(this.pipeline, restore?.settings ?? fresh, open, () => Boolean(this.lastError));
   }
 
   /** The switches the pipeline builds rigs with now (what a project saves). */
