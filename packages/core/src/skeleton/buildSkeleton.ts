@@ -79,8 +79,9 @@ export const defaultSkeletonOptions: Required<SkeletonOptions> = {
  * points (degree >= 3) are the joints, and each run of the axis between two of them becomes one straight bone.
  *
  * Beyond the paper: terminal branches that are not significant are pruned first, iteratively from the leaves
- * (`pruneBranches`: the area, reach and protrusion tests of `SkeletonOptions`; then the corners of a flat end and of the
- * body's own outline), a branch point left with two branches then joins them into one; bones whose axis bends strongly are split by bend joints (`bendJoints`, `findBends`), and
+ * (`pruneBranches`: the area, reach and protrusion tests of `SkeletonOptions`; then the corners of a flat end and
+ * of the body's own outline), a branch point left with two branches then joins them into one; bones whose axis
+ * bends strongly are split by bend joints (`bendJoints`, `findBends`), and
  * a limb (a branch from a branch point to an end) whose branch point lies deep in the body gets a limb-root joint
  * (kind bend) where it leaves the branch point's disc (`findLimbRoot`), so that the paper's pick on the limb turns
  * it there: its pivot is the farther end of the limb's bone, now the root, not the branch point in the chest.
