@@ -4,6 +4,8 @@ import type { FloodScratch } from './floodTriangles.ts';
 import { placeBranchJoint } from './placeBranchJoint.ts';
 import { circumcircle, type Circle } from './circumcircle.ts';
 import { triangleContains } from '../pick/triangleContains.ts';
+import { outlineSegments } from '../math/outlineSegments.ts';
+import { smoothCapCentre } from './smoothCapCentre.ts';
 
 /**
  * Weight of a disc's size over its reach in the cap score `c·d + (1 + capWeight)·r`: a bump on a round cap of
@@ -51,9 +53,11 @@ export interface EndJoint {
  * which lie on the shape's medial axis and crowd at the centre of every round cap, so that the answer barely
  * depends on which samples there are; and among the axis points of the limb's end. The winner is then moved to
  * the circumcentre of its three nearest outline vertices (spread apart) while that scores better, which finds a
- * cap's centre even where no triangle has three corners on the cap. For a disc head this gives the head's centre
- * (even with a short spur or tuft on its rim), for a capsule arm the hand's centre, for a flat bar end the point
- * half a width inside it. The joint stays at least (1 − `maxDepth`) of the branch-point-to-tip distance from the
+ * cap's centre even where no triangle has three corners on the cap. Last, the joint is the score-weighted mean
+ * of the points near the winner, with exact distances to the outline's edges (`smoothCapCentre`): the winner
+ * among a few candidates jumps as the outline's samples move (a rescale of the picture), the mean moves little.
+ * For a disc head this gives the head's centre (even with a short spur or tuft on its rim), for a capsule arm the
+ * hand's centre, for a flat bar end the point half a width inside it. The joint stays at least (1 − `maxDepth`) of the branch-point-to-tip distance from the
  * branch point, so a stubby limb's joint stays on its own side; measured from the branch point, whose junction
  * is stable, rather than from the tip, which on a round cap moves with a turn or rescale of the picture. Known
  * weakness: a sharp corner that d points into (a slanted flat end, d tilted by Teddy's axis veering into the
@@ -106,7 +110,11 @@ export function placeEndJoint(axis: ChordalAxis, mesh: TriMesh, path: readonly n
     if (centre && t >= 0) consider(centre[0], centre[1], t);
     if (best.score <= previous) break;
   }
-  return { x: best.x, y: best.y, triangle: best.triangle };
+  if (!Number.isFinite(best.score)) return { x: best.x, y: best.y, triangle: best.triangle };
+  // Last, the score-weighted mean near the winner, with exact distances: continuous in the outline's samples.
+  const allowed = (x: number, y: number) => Math.hypot(x - baseX, y - baseY) >= closest && !(body && Math.hypot(x - body.x, y - body.y) < body.closest);
+  const search = { dx, dy, sizeWeight: 1 + capWeight, region: scratch.stack, count, allowed };
+  return smoothCapCentre(mesh, outlineSegments(mesh), best.x, best.y, search) ?? { x: best.x, y: best.y, triangle: best.triangle };
 }
 
 /**

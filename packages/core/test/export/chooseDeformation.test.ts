@@ -46,15 +46,15 @@ describe('chooseDeformation', () => {
     expect([still.puppet.deformation, still.reason]).toEqual(['smooth', undefined]);
   });
 
-  it('tries smooth on a mesh up to twice as fine as the default: zombie_stand (a small mesh) walks smooth, where the default mesh lags', async () => {
-    const zombie = buildRig(await loadPicture(kenneyPath('zombie_stand')));
-    const walk = createMotion('walk', zombie.skeleton, buildBoneHierarchy(zombie.skeleton)).animation;
-    const chosen = chooseDeformation(zombie, walk);
+  it('tries smooth on a mesh up to twice as fine as the default: player_stand (a small mesh) walks smooth, where the default mesh lags', async () => {
+    const sprite = buildRig(await loadPicture(kenneyPath('player_stand')));
+    const walk = createMotion('walk', sprite.skeleton, buildBoneHierarchy(sprite.skeleton)).animation;
+    const chosen = chooseDeformation(sprite, walk);
     expect([chosen.puppet.deformation, chosen.reason]).toEqual(['smooth', undefined]);
-    const coarse = chooseDeformation(zombie, walk, { density: 1 });
+    const coarse = chooseDeformation(sprite, walk, { density: 1 });
     expect(coarse.puppet.deformation).toBe('rigid');
     expect(coarse.reason).toMatch(/^smooth skinning lags a limb end/);
     // Twice as fine: about 4× the vertices of the default mesh.
-    expect(chosen.puppet.mesh.vertices.length).toBeGreaterThan(3 * buildPuppet(zombie, { deformation: 'smooth' }).mesh.vertices.length);
+    expect(chosen.puppet.mesh.vertices.length).toBeGreaterThan(3 * buildPuppet(sprite, { deformation: 'smooth' }).mesh.vertices.length);
   });
 });

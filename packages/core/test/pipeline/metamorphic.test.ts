@@ -11,9 +11,9 @@
 //   edge length and, past a sprite's size, its Douglas–Peucker tolerance follow the shape's size, with no cap in
 //   pixels, so the ×2 polygon has about as many points as the ×1 one. What each case meets is measured and written
 //   down below (2 px where nothing is said), `null` marking a known change in the count of joints (a twig on either
-//   side of a pruning threshold). Most of what is left is the skeleton's sensitivity to where the samples fall:
-//   resampling the ×1 outline itself with its samples shifted by a quarter or half an edge moves end joints as much
-//   (bunny1_stand 60 px, spikeMan_walk1 15 px).
+//   side of a pruning threshold). Most of what is left is the skeleton's sensitivity to where the samples fall. End
+//   joints are the score-weighted mean near the cap score's winner (`smoothCapCentre`), which moves with the samples
+//   far less than the winner did (ends of the 12 sprites: 0.33–2.75 px, within 2 px on 9; before, 0.46–6.82, on 7).
 // - drawings (photos on paper, ink masks): translated twice, on a sheet of flat paper (the top-left pixel's colour)
 //   and on the paper mirrored across the edges (`translate(…, 'mirror')`). Their ink touches the picture's border,
 //   and what lies beyond it is unknown: the padded mask differs near those contacts (on flat paper the step from the
@@ -21,7 +21,7 @@
 //   closes the background above it into the mask; on mirrored paper char1's hand parts into fingers and char2's head
 //   on the top edge grows a bump: `null`), and the adaptive threshold sees a different neighbourhood near the old
 //   edges, so the outline changes a little there and the resampling shifts along it. On flat paper char2–4 keep
-//   their counts (2.9–5.3 px). So each drawing is also run as its own silhouette (the ink mask as an alpha picture), where
+//   their counts (1.9–4.2 px). So each drawing is also run as its own silhouette (the ink mask as an alpha picture), where
 //   translate and rotate are exact like the sprites'.
 import { describe, expect, it } from 'vitest';
 import { buildRig, type Rig, type RigOptions } from '../../src/pipeline/buildRig.ts';
@@ -58,40 +58,40 @@ const bentFigure = () =>
 /** What the generated figures meet under scale ×2 (measured): [end, branch]. */
 const generatedScaled: Record<string, readonly [number, number]> = {
   // A hand's end joint: a round cap of radius 14 under a Douglas–Peucker tolerance of 1.4 px at ×1 (2.9 at ×2) is a
-  // few chords, and its centre moves with them (0.71 px with the pixel tolerance alone).
-  'stick figure 300 px': [4, 1.5], // 3.72, 1.22
-  'stick figure 256 px': [1.5, 1], // 1.32, 0.67
-  'bent figure': [3, 1], // 2.56, 0.82
+  // few chords. The cap score's winner among them moved 3.72 px; its score-weighted mean (`smoothCapCentre`) 1.13 px.
+  'stick figure 300 px': [1.5, 1.5], // 1.13, 1.22
+  'stick figure 256 px': [1, 1], // 0.36, 0.67 (was 1.32)
+  'bent figure': [1, 1], // 0.35, 0.82 (was 2.56)
 };
-const tightSprites = ['adventurer_jump', 'mouse_walk', 'player_stand', 'player_walk1', 'soldier_walk1', 'spikeMan_walk1', 'zombie_stand'];
+const tightSprites = ['adventurer_cheer1', 'adventurer_jump', 'flyMan_stand', 'mouse_walk', 'player_stand', 'player_walk1', 'soldier_walk1', 'spikeMan_walk1', 'zombie_stand'];
 /** What the other sprites meet under scale ×2 (measured): [end, branch]. */
 const looseSprites: Record<string, readonly [number | null, number | null]> = {
-  adventurer_cheer1: [2.5, tight], // 2.18
-  bunny1_jump: [3, tight], // 2.56
-  // Both stubby feet are limbs now (pruneBranches' protrusion test): 4 ends at ×1 and ×2, 3.85 px. Before, one
-  // foot was pruned and the body's end joint tipped from the other foot to the body's centre at ×2: 62.0 px.
-  bunny1_stand: [4, tight],
-  flyMan_stand: [2.5, tight], // 2.04
-  // The head's bump was an end at ×1 and not at ×2 (its reach score 1.03 against 0.84, R from the junction triangle's
-  // edges); against the junction disc it scores well below 1 at both: 2 ends. The dome's round back is a flat cap
-  // score, its end moves 6.82 px.
-  ladyBug_walk: [7, tight],
+  // The ears taper to their tips: along an ear the cap score has no sharp maximum.
+  bunny1_jump: [3, tight], // 2.75 (was 2.56)
+  // Both stubby feet are limbs now (pruneBranches' protrusion test): 4 ends at ×1 and ×2. Before, one foot was
+  // pruned and the body's end joint tipped from the other foot to the body's centre at ×2: 62.0 px. An ear: 2.40 px.
+  bunny1_stand: [3, tight], // 2.40 (was 3.85)
+  // The dome's round back is a ridge of near-equal cap scores (the winner alone moved 6.82 px along it).
+  ladyBug_walk: [2.5, tight], // 2.16
 };
 /** What the drawings meet (measured), ink masks, translate on flat and on mirrored paper. */
 const drawings: Record<string, Bounds> = {
   // char1's right hand touches the right border: on mirrored paper 6 of its pixels in column 507 differ, and the
   // hand then parts into two fingers (6 ends, 4 branch points; 5 ends within 10.1 px while edges were capped at 8 px).
-  char1: { [shift.name]: [null, null], [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [4, 5.5] }, // ×2: 3.48, 4.88
-  char2: { [shift.name]: [5.5, 1.5], [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [6, 3] }, // 5.71, 2.55
-  char3: { [shift.name]: [3, 1.5], [shiftOnPaper.name]: [6.5, 2.5], [rotate90.name]: [turned, turned], [scale2.name]: [4, 3.5] }, // 5.93, 1.96; 3.33, 2.91
-  char4: { [shift.name]: [4.5, 2.5], [shiftOnPaper.name]: [9, 1.5], [rotate90.name]: [turned, turned], [scale2.name]: [3.5, 1] }, // 8.70, 1.28; 3.15, 0.72
+  // ×2: the head's end joint, under spiky hair (a crown of near-equal cap scores), moves 5.79 px (3.48 before
+  // `smoothCapCentre`).
+  char1: { [shift.name]: [null, null], [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [6, 5.5] }, // ×2: 5.79, 4.88
+  // ×2: a hand drawn as one thin stroke with fingers (2 px wide): 6.56 px (5.71 before).
+  char2: { [shift.name]: [4.5, 1.5], [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [7, 3] }, // 4.17, 1.44; 6.56, 2.55
+  char3: { [shift.name]: [2.5, 1.5], [shiftOnPaper.name]: [5, 2.5], [rotate90.name]: [turned, turned], [scale2.name]: [4, 3.5] }, // 1.94, 1.25; 4.75, 1.96; 3.46, 2.91
+  char4: { [shift.name]: [2.5, 2.5], [shiftOnPaper.name]: [7, 1.5], [rotate90.name]: [turned, turned], [scale2.name]: [2.5, 1] }, // 2.08, 2.02; 6.69, 1.28; 1.87, 0.72
 };
 /** What the drawings' silhouettes (their ink masks as alpha pictures) meet under scale ×2 (measured). */
 const silhouettesScaled: Record<string, readonly [number, number]> = {
-  char1: [0.5, 0.5], // 0.34, 0.18 (was 8.21, 2.27)
-  char2: [6, 2.5], // 5.47, 2.22 (was 7.54, 1.80)
-  char3: [0.5, 0.5], // 0.34, 0.36 (was 6.70, 0.83)
-  char4: [3.5, 2.5], // 3.22, 2.24 (was 5.64, 1.10)
+  char1: [1, 0.5], // 0.74, 0.18 (was 8.21, 2.27)
+  char2: [3.5, 2.5], // 3.31, 2.22 (was 7.54, 1.80)
+  char3: [0.5, 0.5], // 0.36, 0.36 (was 6.70, 0.83)
+  char4: [2, 2.5], // 1.61, 2.24 (was 5.64, 1.10)
 };
 
 /** The picture's ink mask as a picture: opaque black on transparent. */

@@ -4,11 +4,13 @@
 // fall elsewhere. Expected: the same counts of end and branch joints on every sprite, every joint mapped back
 // (pixel centres: x ↦ (x + 0.5)·f − 0.5) within a tolerance of one of its kind, in the original's pixels.
 //
-// Measured (original pixels): branch points 0.4–1.9 px. End joints 0.3–1.9 px, except where an end's cap has no
-// sharp centre: zombie_stand's flat, wide feet at ×2 (11.6 px: the joint goes from a corner of the sole, where the
-// limb's end direction tilts into it, to the foot's middle: `placeEndJoint`'s known weakness), mouse_walk's ear at
-// ×1.5 (7.9 px, on a 58 × 35 px sprite), and the bunnies' tapered ears: bunny1_jump 4.2 px at ×2 and 2.4 px at ×1.5,
-// bunny1_stand 3.8 px at ×1.5, and adventurer_jump's head at ×2 (4.3 px: its tufts of hair).
+// Measured (original pixels): branch points 0.4–1.9 px. End joints 0.7–1.7 px, except where an end's cap has no
+// sharp centre: zombie_stand's flat, wide feet at ×2 (8.0 px: the cap score's winner goes from a corner of the sole,
+// where the limb's end direction tilts into it, towards the foot's middle: `placeEndJoint`'s known weakness; 11.6 px
+// before its weighted mean, `smoothCapCentre`), mouse_walk's ear at ×1.5 (6.2 px, on a 58 × 35 px sprite; 7.9
+// before), the bunnies' tapered ears at ×1.5 (bunny1_jump 2.2 px, bunny1_stand 2.3 px; 2.4 and 3.8 before; at ×2
+// bunny1_jump's went from 4.2 to 1.3 px), ladyBug_walk's domed back at ×1.5 (2.8 px; 1.8 before) and flyMan_stand at ×2
+// (2.2 px; 1.9 before). adventurer_jump's head at ×2 (tufts of hair) went from 4.3 px to 0.9.
 import { describe, expect, it } from 'vitest';
 import sharp from 'sharp';
 import { buildRig, type Rig } from '../../src/pipeline/buildRig.ts';
@@ -20,13 +22,12 @@ const branchBound = 2;
 const endBound = 2;
 /** Measured exceptions, per sprite and factor: the end-joint tolerance (px of the original). */
 const looseEnds: Record<string, number> = {
-  'zombie_stand ×2': 12,
-  'mouse_walk ×1.5': 8.5,
-  'bunny1_jump ×2': 4.5,
-  'bunny1_stand ×1.5': 4,
+  'zombie_stand ×2': 8.5,
+  'mouse_walk ×1.5': 7,
   'bunny1_jump ×1.5': 2.5,
-  // The head, an end since the loop round its raised hand was opened (`openContactHoles`): tufts of hair, no sharp cap.
-  'adventurer_jump ×2': 4.5,
+  'bunny1_stand ×1.5': 2.5,
+  'ladyBug_walk ×1.5': 3,
+  'flyMan_stand ×2': 2.5,
 };
 
 async function enlarge(picture: Picture, factor: number): Promise<Picture> {

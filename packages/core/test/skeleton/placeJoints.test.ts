@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { placeBranchJoint } from '../../src/skeleton/placeBranchJoint.ts';
 import { buildSkeleton } from '../../src/skeleton/buildSkeleton.ts';
 import { checkSkeleton } from '../../src/check/checkSkeleton.ts';
-import { JointKind, type Skeleton, type TriMesh } from '../../src/types.ts';
+import { JointKind, type Contour, type Skeleton, type TriMesh } from '../../src/types.ts';
 import { jointsOfKind, meshAndAxis, resampledPolygon, worstMatch } from './synthetic.ts';
 
 /** A one-triangle mesh. */
@@ -74,6 +74,41 @@ describe('end joints at the centre of the end cap (placeEndJoint, through buildS
     }
   });
 
+  /**
+   * A body disc (60, 100) r 40 with an arm to x = 220 of half-width w, its hand round (about (220, 100)) or flat
+   * (the side x = 220 + w), the outline sampled every `step` px along its length from `phase` (a fraction of a step).
+   */
+  const armOutline = (w: number, step: number, phase: number, hand: 'round' | 'flat'): Contour => {
+    const shoulder = 60 + Math.sqrt(40 * 40 - w * w);
+    const curve: [number, number][] = [[shoulder, 100 - w], [220, 100 - w]];
+    if (hand === 'round') curve.push(...arc(220, 100, w, -Math.PI / 2, Math.PI / 2).slice(1, -1));
+    else curve.push([220 + w, 100 - w], [220 + w, 100 + w]);
+    curve.push([220, 100 + w], [shoulder, 100 + w], ...arc(60, 100, 40, Math.asin(w / 40), 2 * Math.PI - Math.asin(w / 40)).slice(1, -1));
+    return { points: sampleClosed(curve, step, phase) };
+  };
+
+  // Bug: the cap score's winner among the CDT's circumcentres jumped with the outline's sampling (4.9 px on a flat
+  // hand 16 px wide, 1.2 px on a round one), so a rescaled picture moved its end joints (ladyBug_walk's back 6.8 px).
+  it('keeps a hand’s end joint in place, within 0.6 px, wherever the outline’s samples fall (smoothCapCentre)', () => {
+    for (const hand of ['round', 'flat'] as const) {
+      for (const w of [8, 12, 20]) {
+        for (const step of [3, 6, 9]) {
+          const found = [0, 0.2, 0.4, 0.6, 0.8].map((phase) => {
+            const { mesh, axis } = meshAndAxis(armOutline(w, step, phase, hand));
+            const skeleton = buildSkeleton(axis, mesh);
+            expect(checkSkeleton(skeleton, { axis, mesh })).toEqual([]);
+            return jointsOfKind(skeleton, JointKind.end).reduce((a, b) => (b[0] > a[0] ? b : a));
+          });
+          const label = `${hand} hand, half-width ${w}, samples every ${step} px`;
+          const spread = Math.max(...found.flatMap(([x, y]) => found.map(([u, v]) => Math.hypot(u - x, v - y))));
+          expect(spread, `${label}: spread over sampling phases`).toBeLessThanOrEqual(0.6);
+          // The cap's centre (a flat end's: half a width inside it), up to the weighted mean's lean towards the tip.
+          expect(worstMatch([[220, 100]], found), `${label}: off the cap's centre`).toBeLessThanOrEqual(0.06 * w + 0.2);
+        }
+      }
+    }
+  });
+
   it('puts extendEnds joints on the outline and default ones inside, each in the triangle it names', () => {
     const corners = arc(60, 100, 20, Math.PI / 2, (3 * Math.PI) / 2).concat(arc(220, 100, 20, -Math.PI / 2, Math.PI / 2));
     const { mesh, axis } = meshAndAxis(resampledPolygon(corners, 4));
@@ -86,6 +121,29 @@ describe('end joints at the centre of the end cap (placeEndJoint, through buildS
     for (const [x, y] of jointsOfKind(tips, JointKind.end)) expect(Math.abs(Math.hypot(x - (x < 140 ? 60 : 220), y - 100) - 20)).toBeLessThan(0.5);
   });
 });
+
+/** `count` points evenly spaced by arc length (about `step` px) along the closed polyline, from `phase` of a spacing on. */
+function sampleClosed(corners: readonly (readonly [number, number])[], step: number, phase: number): Float64Array {
+  const lengths = [0];
+  corners.forEach(([x, y], i) => {
+    const [u, v] = corners[(i + 1) % corners.length];
+    lengths.push(lengths[i] + Math.hypot(u - x, v - y));
+  });
+  const total = lengths[corners.length];
+  const count = Math.round(total / step);
+  const out = new Float64Array(2 * count);
+  let i = 0;
+  for (let k = 0; k < count; k++) {
+    const s = ((k + phase) * total) / count;
+    while (lengths[i + 1] < s) i++;
+    const [x, y] = corners[i];
+    const [u, v] = corners[(i + 1) % corners.length];
+    const f = (s - lengths[i]) / (lengths[i + 1] - lengths[i]);
+    out[2 * k] = x + f * (u - x);
+    out[2 * k + 1] = y + f * (v - y);
+  }
+  return out;
+}
 
 describe('checkSkeleton placement rules', () => {
   /** A star: branch joint 0 at (0, 0) on axis vertex 0, three ends; the axis is the three arms. */
