@@ -22,8 +22,9 @@ export interface MaskOptions {
    *   transparent background (an outline, see below) is filled;
    * - else `'background'` on a two-colour checkerboard behind the character (a sprite saved with its
    *   editor's transparency pattern; `checkerBackground`): what is joined to the border in either colour;
-   * - else `'ink'` when the border looks like photographed paper (its colours vary: median
-   *   |ΔR| + |ΔG| + |ΔB| from the border's median colour above `paperSpread`);
+   * - else `'ink'` when the border looks like photographed paper: its colours vary (median
+   *   |ΔR| + |ΔG| + |ΔB| from the border's median colour above `paperSpread`), or vary a little (at least 2)
+   *   everywhere (under half of the border within 2 of that colour: the faint grain of a dim photo);
    * - else `'background'` on the flat border colour, switching to `'ink'` when what differs from it
    *   is an outline drawing: thin lines (mean horizontal run under max(8, larger side / 40) px)
    *   whose enclosed holes are larger than the lines themselves; or a sheet of paper (a page
@@ -93,7 +94,10 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
     const checker = checkerBackground(picture, options.tolerance ?? 30);
     if (checker) return finish(picture, checker, 'background', options);
   }
-  const paper = method === 'auto' && border.spread > (options.paperSpread ?? 6);
+  // Paper: a border that varies (the grain and light of a photo). A dim photo's grain is faint (char3 at 0.4 of its
+  // brightness: spread 4), but it is everywhere, where a flat colour, even saved as JPEG, repeats exactly.
+  const grainy = border.spread >= 2 && border.flat < 0.5;
+  const paper = method === 'auto' && (border.spread > (options.paperSpread ?? 6) || grainy);
   if (method === 'ink' || paper) {
     if (paper && hasTransparency(picture)) return fromAlpha(picture, options);
     return finish(picture, ink(picture, options), 'ink', options);

@@ -10,12 +10,18 @@ export interface BorderColour {
   readonly spread: number;
   /** How many border pixels are transparent (alpha ≤ 127). */
   readonly transparent: number;
+  /**
+   * Of the border pixels near the median colour (|ΔR| + |ΔG| + |ΔB| ≤ 24: the background's, not a character's
+   * touching the border), the share within 2 of it, 0 … 1 (1 when none is near): most of a flat digital
+   * background (even saved as JPEG), little of photographed paper, however dim (its grain is everywhere).
+   */
+  readonly flat: number;
 }
 
 /**
  * Estimates the background colour from the outermost ring of pixels, robustly (medians), so that a
  * character touching the border in a few places does not change it.
- * @example estimateBorderColour(picture) // { r: 255, g: 255, b: 255, spread: 0 } on white
+ * @example estimateBorderColour(picture) // { r: 255, g: 255, b: 255, spread: 0, transparent: 0, flat: 1 } on white
  */
 export function estimateBorderColour(picture: Picture): BorderColour {
   const { width, height, data } = picture;
@@ -38,7 +44,10 @@ export function estimateBorderColour(picture: Picture): BorderColour {
   const b = histogramMedian(hb);
   const hd = new Uint32Array(766);
   for (let k = 0; k < 3 * ring.length; k += 3) hd[Math.abs(rgb[k] - r) + Math.abs(rgb[k + 1] - g) + Math.abs(rgb[k + 2] - b)]++;
-  return { r, g, b, spread: histogramMedian(hd), transparent };
+  let near = 0;
+  for (let d = 0; d <= 24; d++) near += hd[d];
+  const flat = near > 0 ? (hd[0] + hd[1] + hd[2]) / near : 1;
+  return { r, g, b, spread: histogramMedian(hd), transparent, flat };
 }
 
 /**

@@ -113,6 +113,34 @@ describe('computeMask on the drawings photographed at another resolution (metamo
   });
 });
 
+// Bug: a dim photo's paper grain is faint, and under the paper-spread threshold the border was taken for a flat
+// colour: char3 at 0.4–0.6 of its brightness and char4 at 0.3–0.5 gave IoU 0.46–0.78 and skeletons of 0–7 ends.
+describe('computeMask on the drawings photographed darker (metamorphic)', () => {
+  it.each([0.3, 0.45, 0.6])('at %d of the brightness the method stays ink and the IoU >= 0.95 each', async (factor) => {
+    const scores: string[] = [];
+    for (const name of drawingNames) {
+      const picture = await loadPicture(drawingPath(name, 'texture.png'));
+      const data = Uint8Array.from(picture.data, (v, i) => (i % 4 === 3 ? v : Math.round(v * factor)));
+      const hand = await loadMask(drawingPath(name, 'mask.png'));
+      const { mask, method } = computeMask({ ...picture, data });
+      expect(method, name).toBe('ink');
+      const v = iou(mask.data, hand.data);
+      expect(v, name).toBeGreaterThanOrEqual(0.95);
+      scores.push(`${name} ${v.toFixed(4)}`);
+    }
+    console.log(`mask IoU at ${factor} of the brightness: ${scores.join(', ')}`);
+  });
+
+  it('keeps a flat colour saved as JPEG a flat background (the grain test needs grain everywhere)', async () => {
+    for (const name of kenneyNames.slice(0, 4)) {
+      const sprite = sharp(kenneyPath(name)).flatten({ background: '#c8c8c8' }).jpeg({ quality: 40 });
+      const { data, info } = await sharp(await sprite.toBuffer()).ensureAlpha().raw().toBuffer({ resolveWithObject: true });
+      const { method } = computeMask({ width: info.width, height: info.height, data: new Uint8Array(data) });
+      expect(method, name).toBe('background');
+    }
+  });
+});
+
 describe('computeMask on the kenney sprites (alpha)', () => {
   it.each(kenneyNames)('%s gives one piece matching alpha > 127', async (name) => {
     const picture = await loadPicture(kenneyPath(name));
