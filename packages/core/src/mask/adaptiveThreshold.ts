@@ -8,6 +8,11 @@ export interface AdaptiveThresholdOptions {
   readonly contrast: number;
   /** Smallest noise deviation assumed, in grey levels (keeps clean digital pictures from over-detecting). */
   readonly minNoise?: number;
+  /**
+   * Optional `width * height` 0/1, row-major: the pixels that are paper or ink (a page in a wider photo). The others
+   * count for nothing, as if the picture ended there, and are never ink. All pixels when omitted.
+   */
+  readonly region?: Uint8Array;
 }
 
 /** What `adaptiveThreshold` found. */
@@ -40,27 +45,29 @@ export function adaptiveThreshold(
 ): AdaptiveThresholdResult {
   const n = width * height;
   const radius = Math.max(1, Math.round(options.radius));
-  let paper = boxMean(grey, width, height, radius);
+  const region = options.region;
+  let paper = boxMean(grey, width, height, radius, region);
   const keep = new Uint8Array(n);
   for (let round = 0; round < 2; round++) {
-    for (let i = 0; i < n; i++) keep[i] = grey[i] > paper[i] - inkGuess ? 1 : 0;
+    for (let i = 0; i < n; i++) keep[i] = grey[i] > paper[i] - inkGuess && (!region || region[i]) ? 1 : 0;
     // Where a window holds no paper at all (inside a wide fill), the previous estimate stands.
     paper = boxMean(grey, width, height, radius, keep, paper);
   }
-  const noise = Math.max(options.minNoise ?? 1, paperNoise(grey, paper));
+  const noise = Math.max(options.minNoise ?? 1, paperNoise(grey, paper, region));
   const cut = options.contrast * noise;
   const ink = new Uint8Array(n);
-  for (let i = 0; i < n; i++) ink[i] = paper[i] - grey[i] > cut ? 1 : 0;
+  for (let i = 0; i < n; i++) ink[i] = paper[i] - grey[i] > cut && (!region || region[i]) ? 1 : 0;
   return { ink, paper, noise };
 }
 
 /** Robust deviation of the paper pixels around their local mean, from a histogram of |grey − paper|. */
-function paperNoise(grey: Uint8Array, paper: Float64Array): number {
+function paperNoise(grey: Uint8Array, paper: Float64Array, region?: Uint8Array): number {
   const bins = 256;
   const hist = new Float64Array(bins);
   let count = 0;
   // Every third pixel is plenty for a median, and avoids a full pass.
   for (let i = 0; i < grey.length; i += 3) {
+    if (region && !region[i]) continue;
     const d = grey[i] - paper[i];
     if (d < -2 * inkGuess) continue; // clear ink is not paper noise
     const b = Math.min(bins - 1, Math.round(Math.abs(d) * 4)); // quarter-level bins

@@ -134,6 +134,9 @@ function checkOptions(options: MaskOptions): void {
   }
 }
 
+/** Least share of the picture an opaque part must cover to be looked at as a page (`findPaper`'s sheet: a fifth). */
+const PAGE_SHARE = 0.2;
+
 function fromAlpha(picture: Picture, options: MaskOptions): MaskResult {
   const { width, height } = picture;
   const kept = keepPieces(alphaRuns(picture), width, height, options);
@@ -143,6 +146,13 @@ function fromAlpha(picture: Picture, options: MaskOptions): MaskResult {
   if (options.method !== 'alpha' && kept.area > 0 && isOutline(fg, width, height, kept)) {
     const filled = fillHoles(fg, width, height);
     return finish(picture, filled, 'alpha', options);
+  }
+  // A photo of a page whose corners are transparent (turned to straighten it, then saved): the opaque part is the
+  // page, not the character (`findPaper`). The drawing on it is found by the ink method, on the page alone.
+  if (options.method !== 'alpha' && kept.area >= PAGE_SHARE * width * height) {
+    const grey = darkestChannel(picture);
+    const paper = findPaper(picture, grey);
+    if (paper) return finish(picture, ink(picture, options, { grey, paper }), 'ink', options);
   }
   return check(picture, fg, kept.area, 'alpha', options, kept.pieceRuns);
 }

@@ -5,7 +5,7 @@ import { labelComponents } from './labelComponents.ts';
 import { morphology } from './morphology.ts';
 
 /** Least share of the picture the backdrop (joined to the border, of the border's colour) must cover. */
-const LEAST_BACKDROP = 0.05;
+const LEAST_BACKDROP = 0.01;
 /** Least share of its smallest enclosing box, at any turn, that a sheet fills: a page is a quadrilateral. */
 const LEAST_FILL = 0.85;
 /** Least grey level of a page (its commonest): paper is light; a darker full box is a picture, not a page. */
@@ -17,18 +17,20 @@ const EDGE_MARGIN = 2;
 
 /**
  * The sheet of paper in a photo that shows more than the paper (a table, a carpet, a white margin around the
- * page), or null when the paper fills the frame (the usual scan or close-up; then nothing changes).
+ * page, transparent corners left by turning the photo), or null when the paper fills the frame (the usual scan or
+ * close-up; then nothing changes).
  *
  * Why: the adaptive threshold reads the step from the page to a darker (or brighter) backdrop as a line of ink all
  * along the page's edge, and filling the drawing's outline then fills the whole page (a mask of half the picture,
  * or "all foreground"). The backdrop is every pixel joined to the border (4-connected) whose colour lies within
  * max(48, 2 × the border's spread) of the border's median colour (|ΔR| + |ΔG| + |ΔB|); in the usual photo that is
  * the paper itself. The sheet is the largest remaining piece with its holes filled, and is taken for a page only
- * when the backdrop covers at least 5 % of the picture, the sheet a fifth, the sheet fills at least 85 % of the
- * smallest box that holds it at any turn (a page is a quadrilateral, turned a little in the photo; a character,
- * what remains when the border is paper, rarely fills a box so), its commonest grey level is light (at least
- * 100: paper, even in a dim photo) and it holds a drawing (`holdsDrawing`). It is then eroded by 2 px (a drawing
- * that reaches the page's edge loses those 2 px there).
+ * when the backdrop covers at least 1 % of the picture (a margin a few pixels wide round a turned page covers
+ * 3–5 %), the sheet a fifth, the sheet fills at least 85 % of the smallest box that holds it at any turn (a page
+ * is a quadrilateral, turned a little in the photo; a character, what remains when the border is paper, rarely
+ * fills a box so), its commonest grey level is light (at least 100: paper, even in a dim photo) and it holds a
+ * drawing (`holdsDrawing`). It is then eroded by 2 px (a drawing that reaches the page's edge loses those 2 px
+ * there). On a transparent border the sheet is the opaque part, with the same tests.
  * @param picture The photo (RGBA, image pixels).
  * @param grey Its grey levels, `width * height`, 0 = black, row-major (the ink method's darkest channel).
  * @returns The sheet (`width * height` 0/1, row-major) and the page's grey level, or null.
@@ -37,7 +39,7 @@ const EDGE_MARGIN = 2;
 export function findPaper(picture: Picture, grey: Uint8Array): { readonly sheet: Uint8Array; readonly page: number } | null {
   const { width, height, data } = picture;
   const border = estimateBorderColour(picture);
-  if (border.transparent > 0) return null;
+  if (border.transparent > 0) return opaquePage(picture, grey);
   const tolerance = Math.max(48, 2 * border.spread);
   const near = new Uint8Array(width * height);
   for (let i = 0, j = 0; i < near.length; i++, j += 4) {
@@ -58,17 +60,43 @@ export function findPaper(picture: Picture, grey: Uint8Array): { readonly sheet:
   for (let p = 0; p < pieces.count; p++) if (best < 0 || pieces.areas[p] > pieces.areas[best]) best = p;
   if (best < 0 || pieces.areas[best] < LEAST_SHEET * width * height) return null;
   sheet.fill(0);
-  let [x0, x1, y0, y1] = [width, 0, height, 0];
   for (let k = 0; k < pieces.runCount; k++) {
     const r = pieces.runs;
-    if (r[4 * k + 3] !== best) continue;
-    sheet.fill(1, r[4 * k] * width + r[4 * k + 1], r[4 * k] * width + r[4 * k + 2]);
-    [x0, x1, y0, y1] = [Math.min(x0, r[4 * k + 1]), Math.max(x1, r[4 * k + 2]), Math.min(y0, r[4 * k]), Math.max(y1, r[4 * k] + 1)];
+    if (r[4 * k + 3] === best) sheet.fill(1, r[4 * k] * width + r[4 * k + 1], r[4 * k] * width + r[4 * k + 2]);
   }
-  const filled = fillHoles(sheet, width, height);
+  return pageOf(sheet, grey, width, height);
+}
+
+/**
+ * On a picture with a transparent border: the opaque part as a page (a photo turned to straighten it and saved with
+ * transparent corners), when it covers a fifth of the picture and passes `pageOf`; else null.
+ */
+function opaquePage(picture: Picture, grey: Uint8Array): { readonly sheet: Uint8Array; readonly page: number } | null {
+  const { width, height, data } = picture;
+  const opaque = new Uint8Array(width * height);
   let area = 0;
-  for (let i = 0; i < filled.length; i++) area += filled[i];
-  if (area < LEAST_FILL * smallestTurnedBox(filled, width, height, x0, x1, y0, y1)) return null;
+  for (let i = 0; i < opaque.length; i++) area += opaque[i] = data[4 * i + 3] >= 128 ? 1 : 0;
+  return area >= LEAST_SHEET * width * height ? pageOf(opaque, grey, width, height) : null;
+}
+
+/**
+ * The piece as a page with a drawing on it, or null: its holes filled, it must fill at least 85 % of the smallest
+ * box that holds it at any turn, its commonest grey level be light (at least 100) and it hold a drawing
+ * (`holdsDrawing`); it is then eroded by 2 px.
+ * `piece`: `width * height` 0/1, row-major (not changed); `grey`: the picture's grey levels, same layout.
+ */
+function pageOf(piece: Uint8Array, grey: Uint8Array, width: number, height: number): { readonly sheet: Uint8Array; readonly page: number } | null {
+  const filled = fillHoles(piece, width, height);
+  let area = 0;
+  let [x0, x1, y0, y1] = [width, 0, height, 0];
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      if (!filled[y * width + x]) continue;
+      area++;
+      [x0, x1, y0, y1] = [Math.min(x0, x), Math.max(x1, x + 1), Math.min(y0, y), Math.max(y1, y + 1)];
+    }
+  }
+  if (area === 0 || area < LEAST_FILL * smallestTurnedBox(filled, width, height, x0, x1, y0, y1)) return null;
   const page = paperLevel(grey, filled);
   if (page < LEAST_PAGE_GREY || !holdsDrawing(grey, filled, page)) return null;
   return { sheet: morphology(filled, width, height, 'erode', EDGE_MARGIN), page };

@@ -56,18 +56,28 @@ export function inkForeground(picture: Picture, settings: InkSettings, known?: F
   }
   const [w, h] = [x1 - x0, y1 - y0];
   const crop = new Uint8Array(w * h);
-  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) crop[y * w + x] = sheet[(y + y0) * width + x + x0] ? grey[(y + y0) * width + x + x0] : page;
-  const found = inkOnGrey(crop, w, h, settings);
+  const onPage = new Uint8Array(w * h);
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) {
+      const i = (y + y0) * width + x + x0;
+      onPage[y * w + x] = sheet[i];
+      crop[y * w + x] = sheet[i] ? grey[i] : page;
+    }
+  }
+  // The paper's brightness is estimated from the page alone: beyond its edge the picture ends, as at a photo's
+  // border. Blank paper there instead set a step against a page darker at its edge (a shadow, the vignetting of a
+  // photo turned to straighten it) that read as a line of ink, and closed the gap between two legs reaching it.
+  const found = inkOnGrey(crop, w, h, settings, onPage);
   // Only what lies on the page: the fill can reach off a page turned in the photo, into its box's corners.
   const out = new Uint8Array(width * height);
   for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) out[(y + y0) * width + x + x0] = found[y * w + x] & sheet[(y + y0) * width + x + x0];
   return out;
 }
 
-/** `inkForeground` on grey levels (0 = black), `width * height`, row-major. */
-function inkOnGrey(grey: Uint8Array, width: number, height: number, settings: InkSettings): Uint8Array {
+/** `inkForeground` on grey levels (0 = black), `width * height`, row-major; `region` as `adaptiveThreshold`'s. */
+function inkOnGrey(grey: Uint8Array, width: number, height: number, settings: InkSettings, region?: Uint8Array): Uint8Array {
   const radius = settings.window * Math.max(width, height);
-  const { ink } = adaptiveThreshold(grey, width, height, { radius, contrast: settings.contrast });
+  const { ink } = adaptiveThreshold(grey, width, height, { radius, contrast: settings.contrast, region });
   dropSpecks(ink, width, height, settings.speckFraction);
   const size = inkSize(ink, width, height);
   const close = settings.closeRadius ?? Math.max(3, size / 150);

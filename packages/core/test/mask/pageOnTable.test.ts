@@ -4,6 +4,13 @@
 // (auto, IoU 0.50; 0.24–0.33 on char2–4); a white margin did the same. `findPaper` finds the page first.
 // Measured now: brown table and white margin give the photo's own IoU (0.961–0.985); the page turned 7° on the
 // table 0.967 / 0.960 / 0.965 / 0.952.
+// Two more bugs of the same family. The page turned 2° in a white margin 4 px wide (what straightening a photo
+// leaves): the margin covered 3–5 % of the picture, under the 5 % `findPaper` asked of a backdrop, and the page's
+// edge read as ink (char1–3: IoU 0.28–0.50); with the page found, char4's legs, which reach the page's darker bottom
+// edge, were joined along it (0.75), because the paper beyond the page's edge was set to blank paper, a step against
+// that edge; now the paper's brightness is estimated on the page alone (`adaptiveThreshold`'s region). The page
+// turned 7° with transparent corners: the alpha method took the whole page (0.28–0.50), and so did the ink method;
+// the opaque part is now looked at as a page. Both now give the photo's own IoU (0.963–0.985).
 import { beforeAll, describe, expect, it } from 'vitest';
 import { computeMask } from '../../src/mask/computeMask.ts';
 import { findPaper } from '../../src/mask/findPaper.ts';
@@ -26,7 +33,10 @@ function onTable(picture: Picture, margin: number, degrees: number, table: (x: n
       const sy = Math.round(cy - sin * dx + cos * dy);
       const o = 4 * (y * width + x);
       if (sx >= 0 && sy >= 0 && sx < picture.width && sy < picture.height) data.set(picture.data.subarray(4 * (sy * picture.width + sx), 4 * (sy * picture.width + sx) + 4), o);
-      else data.set([...table(x, y), 255], o);
+      else {
+        const colour = table(x, y);
+        data.set([colour[0], colour[1], colour[2], colour[3] ?? 255], o);
+      }
     }
   }
   return { width, height, data };
@@ -38,6 +48,8 @@ const wood = (x: number, y: number) => {
   return [96 + grain, 64 + grain, 40 + grain];
 };
 const white = () => [255, 255, 255];
+/** No table: the corners of a page turned to straighten it, saved with transparency. */
+const clear = () => [0, 0, 0, 0];
 
 /** IoU of the mask against the hand-made one laid the same way (its R channel > 127). */
 function iou(found: Uint8Array, truth: Picture): number {
@@ -56,6 +68,8 @@ describe('a page photographed on a table', () => {
     ['brown table', 40, 0, wood],
     ['white margin', 40, 0, white],
     ['brown table, page turned 7°', 60, 7, wood],
+    ['white margin, page turned 2°', 4, 2, white],
+    ['transparent corners, page turned 7°', 40, 7, clear],
   ] as const;
   const plain = new Map<string, number>();
   const pictures = new Map<string, [Picture, Picture]>();
