@@ -136,6 +136,27 @@ function checkOptions(options: MaskOptions): void {
 
 /** Least share of the picture an opaque part must cover to be looked at as a page (`findPaper`'s sheet: a fifth). */
 const PAGE_SHARE = 0.2;
+/** Most share of neighbouring pixels of one exact colour in a photo (the drawings: 0.05–0.53, dim or not; sprites 0.70–0.93). */
+const PHOTO_SAME_COLOUR = 0.6;
+
+/**
+ * True when the piece's pixels look photographed: under `PHOTO_SAME_COLOUR` of its horizontally neighbouring pixel
+ * pairs share one exact colour. A digital sprite is flat colour, a photo's grain makes neighbours differ. Every
+ * fourth row is enough.
+ */
+function looksPhotographed(picture: Picture, piece: Uint8Array): boolean {
+  const { width, height, data } = picture;
+  let pairs = 0;
+  let same = 0;
+  for (let y = 0; y < height; y += 4) {
+    for (let x = 0, i = y * width; x + 1 < width; x++, i++) {
+      if (!piece[i] || !piece[i + 1]) continue;
+      pairs++;
+      if (data[4 * i] === data[4 * i + 4] && data[4 * i + 1] === data[4 * i + 5] && data[4 * i + 2] === data[4 * i + 6]) same++;
+    }
+  }
+  return pairs > 0 && same < PHOTO_SAME_COLOUR * pairs;
+}
 
 function fromAlpha(picture: Picture, options: MaskOptions): MaskResult {
   const { width, height } = picture;
@@ -148,8 +169,11 @@ function fromAlpha(picture: Picture, options: MaskOptions): MaskResult {
     return finish(picture, filled, 'alpha', options);
   }
   // A photo of a page whose corners are transparent (turned to straighten it, then saved): the opaque part is the
-  // page, not the character (`findPaper`). The drawing on it is found by the ink method, on the page alone.
-  if (options.method !== 'alpha' && kept.area >= PAGE_SHARE * width * height) {
+  // page, not the character (`findPaper`). The drawing on it is found by the ink method, on the page alone. First
+  // a cheap look: a fifth of the picture, 60 % of its box (as `sheetOf`), and photographed (`looksPhotographed`).
+  const [x0, y0, x1, y1] = kept.box;
+  const boxy = kept.area >= PAGE_SHARE * width * height && kept.area >= 0.6 * (x1 - x0) * (y1 - y0);
+  if (options.method !== 'alpha' && boxy && looksPhotographed(picture, fg)) {
     const grey = darkestChannel(picture);
     const paper = findPaper(picture, grey);
     if (paper) return finish(picture, ink(picture, options, { grey, paper }), 'ink', options);

@@ -17,6 +17,7 @@ import { findPaper } from '../../src/mask/findPaper.ts';
 import { darkestChannel } from '../../src/mask/inkForeground.ts';
 import type { Picture } from '../../src/types.ts';
 import { drawingNames, drawingPath, loadPicture } from '../helpers/loadPicture.ts';
+import { alphaReference, iou as maskIou } from './helpers.ts';
 
 /** The picture turned by `degrees` about its centre and laid on a table `margin` px wider each side (nearest pixel). */
 function onTable(picture: Picture, margin: number, degrees: number, table: (x: number, y: number) => readonly number[]): Picture {
@@ -105,4 +106,37 @@ describe('a page photographed on a table', () => {
       console.log(`${scene}: ${figures.join(', ')}`);
     });
   }
+});
+
+describe('a digital picture is not taken for a photographed page', () => {
+  /** A light card turned 7° on transparency, with a dark stick figure drawn on it; `grain` adds ±grain levels of noise. */
+  const card = (grain: number): Picture => {
+    const [width, height] = [300, 360];
+    const data = new Uint8Array(4 * width * height);
+    const [cos, sin] = [Math.cos(0.12), Math.sin(0.12)];
+    let seed = 5;
+    const noise = () => ((seed = (seed * 16807) % 2147483647) / 2147483647 - 0.5) * 2 * grain;
+    for (let y = 0; y < height; y++) {
+      for (let x = 0; x < width; x++) {
+        const [u, v] = [cos * (x - 150) + sin * (y - 180), -sin * (x - 150) + cos * (y - 180)];
+        if (Math.abs(u) > 120 || Math.abs(v) > 150) continue;
+        const ink = Math.abs(u) < 4 && Math.abs(v) < 90 ? 1 : Math.hypot(u, v + 110) < 30 && Math.hypot(u, v + 110) > 24 ? 1 : 0;
+        const level = Math.max(0, Math.min(255, Math.round((ink ? 40 : 210) + noise())));
+        data.set([level, level, level, 255], 4 * (y * width + x));
+      }
+    }
+    return { width, height, data };
+  };
+
+  it('keeps a flat-coloured card sprite on transparency whole (alpha); the same card with a photo’s grain is a page (ink)', () => {
+    const flat = card(0);
+    const sprite = computeMask(flat);
+    expect(sprite.method).toBe('alpha');
+    expect(maskIou(sprite.mask.data, alphaReference(flat))).toBeGreaterThanOrEqual(0.99);
+    const photo = computeMask(card(6));
+    expect(photo.method).toBe('ink');
+    let area = 0;
+    for (const v of photo.mask.data) area += v;
+    expect(area).toBeLessThan(0.25 * 300 * 360);
+  });
 });
