@@ -4,6 +4,8 @@ import { alphaRuns } from './alphaRuns.ts';
 import { checkerBackground } from './checkerBackground.ts';
 import { colourRuns } from './colourRuns.ts';
 import { estimateBorderColour } from './estimateBorderColour.ts';
+import { fitBorderGradient } from './fitBorderGradient.ts';
+import { rampRuns } from './rampRuns.ts';
 import { fillHoles } from './fillHoles.ts';
 import { hasTransparency } from './hasTransparency.ts';
 import { darkestChannel, inkForeground, type FoundPaper } from './inkForeground.ts';
@@ -25,6 +27,8 @@ export interface MaskOptions {
    * - else `'ink'` when the border looks like photographed paper: its colours vary (median
    *   |ΔR| + |ΔG| + |ΔB| from the border's median colour above `paperSpread`), or vary a little (at least 2)
    *   everywhere (under half of the border within 2 of that colour: the faint grain of a dim photo);
+   * - `'background'` on a linear colour ramp instead when the border follows one to within 2 levels nearly
+   *   everywhere (a sprite saved on a digital gradient, `fitBorderGradient`), before the test for paper;
    * - else `'background'` on the flat border colour, switching to `'ink'` when what differs from it
    *   is an outline drawing: thin lines (mean horizontal run under max(8, larger side / 40) px)
    *   whose enclosed holes are larger than the lines themselves; or a sheet of paper (a page
@@ -94,16 +98,21 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
     const checker = checkerBackground(picture, options.tolerance ?? 30);
     if (checker) return finish(picture, checker, 'background', options);
   }
+  // A digital gradient behind a sprite (a sky): the border follows a linear ramp to within 2 levels nearly
+  // everywhere. What differs from the ramp is the character, as on a flat colour.
+  const ramp = method !== 'ink' && border.spread >= 2 ? fitBorderGradient(picture) : null;
+  const gradient = ramp && ramp.flat >= RAMP_FLAT ? ramp : null;
   // Paper: a border that varies (the grain and light of a photo). A dim photo's grain is faint (char3 at 0.4 of its
   // brightness: spread 4), but it is everywhere, where a flat colour, even saved as JPEG, repeats exactly.
   const grainy = border.spread >= 2 && border.flat < 0.5;
-  const paper = method === 'auto' && (border.spread > (options.paperSpread ?? 6) || grainy);
+  const paper = method === 'auto' && !gradient && (border.spread > (options.paperSpread ?? 6) || grainy);
   if (method === 'ink' || paper) {
     if (paper && hasTransparency(picture)) return fromAlpha(picture, options);
     return finish(picture, ink(picture, options), 'ink', options);
   }
-  const tolerance = Math.max(options.tolerance ?? 48, 4 * border.spread);
-  const found = colourRuns(picture, border.r, border.g, border.b, tolerance);
+  const found = gradient
+    ? rampRuns(picture, gradient.coefficients, options.tolerance ?? 48)
+    : colourRuns(picture, border.r, border.g, border.b, Math.max(options.tolerance ?? 48, 4 * border.spread));
   if (method === 'auto' && found.transparent > 0) return fromAlpha(picture, options);
   const kept = keepPieces(found, width, height, options);
   const fg = kept.mask;
@@ -134,6 +143,12 @@ function checkOptions(options: MaskOptions): void {
   }
 }
 
+/**
+ * Least share of the border (of its pixels near the ramp) within 2 levels of a fitted linear ramp for the border to be
+ * a digital gradient: 1.00 for the sprites laid on a gradient, at most 0.68 for the drawings' photos, even at a fifth
+ * of their brightness.
+ */
+const RAMP_FLAT = 0.8;
 /** Least share of the picture an opaque part must cover to be looked at as a page (`findPaper`'s sheet: a fifth). */
 const PAGE_SHARE = 0.2;
 /** Most share of neighbouring pixels of one exact colour in a photo (the drawings: 0.05–0.53, dim or not; sprites 0.70–0.93). */

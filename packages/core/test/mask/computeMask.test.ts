@@ -168,6 +168,41 @@ describe('computeMask on the kenney sprites (alpha)', () => {
   });
 });
 
+// Bug: a sprite saved on a digital gradient (a sky) has a border that varies, which chose the ink method (made for
+// photographed paper): IoU 0.85–0.96 on the sprites, 0.32 on mouse_walk. The border follows a linear ramp exactly,
+// and what differs from the ramp is the sprite (`fitBorderGradient`).
+describe('computeMask on the kenney sprites laid on a sky gradient (background ramp)', () => {
+  /** The sprite composited over a vertical ramp from `top` to `bottom`, 10 px of margin all round. */
+  const onSky = (sprite: Picture, top: readonly number[], bottom: readonly number[]): Picture => {
+    const [width, height] = [sprite.width + 20, sprite.height + 20];
+    const out = flatPicture(width, height, [0, 0, 0, 255]);
+    for (let y = 0; y < height; y++) {
+      for (let x = 0; x < width; x++) {
+        const t = y / (height - 1);
+        const [sx, sy] = [x - 10, y - 10];
+        const inside = sx >= 0 && sy >= 0 && sx < sprite.width && sy < sprite.height;
+        const a = inside ? sprite.data[4 * (sy * sprite.width + sx) + 3] / 255 : 0;
+        for (let c = 0; c < 3; c++) {
+          const sky = top[c] + t * (bottom[c] - top[c]);
+          (out.data as Uint8Array)[4 * (y * width + x) + c] = Math.round(a * (inside ? sprite.data[4 * (sy * sprite.width + sx) + c] : 0) + (1 - a) * sky);
+        }
+      }
+    }
+    return out;
+  };
+
+  it.each(kenneyNames)('%s on a sky gives nearly its alpha mask (background)', async (name) => {
+    const sprite = await loadPicture(kenneyPath(name));
+    const picture = onSky(sprite, [150, 200, 255], [230, 240, 255]);
+    const { mask, method } = computeMask(picture);
+    expect(method).toBe('background');
+    const ref = new Uint8Array(picture.width * picture.height);
+    const alpha = alphaReference(sprite);
+    for (let y = 0; y < sprite.height; y++) ref.set(alpha.subarray(y * sprite.width, (y + 1) * sprite.width), (y + 10) * picture.width + 10);
+    expect(iou(mask.data, ref)).toBeGreaterThanOrEqual(0.95);
+  });
+});
+
 describe('computeMask on generated pictures', () => {
   const w = 256, h = 256;
   const shape = figureShape(w, h);
