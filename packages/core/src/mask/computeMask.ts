@@ -154,16 +154,20 @@ const PAGE_SHARE = 0.2;
 /** Most share of neighbouring pixels of one exact colour in a photo (the drawings: 0.05–0.53, dim or not; sprites 0.70–0.93). */
 const PHOTO_SAME_COLOUR = 0.6;
 
+/** Pixel pairs `looksPhotographed` looks at, at most: enough for a share, few enough to cost little on any picture. */
+const PHOTO_PAIRS = 16384;
+
 /**
  * True when the piece's pixels look photographed: under `PHOTO_SAME_COLOUR` of its horizontally neighbouring pixel
- * pairs share one exact colour. A digital sprite is flat colour, a photo's grain makes neighbours differ. Every
- * fourth row is enough.
+ * pairs share one exact colour. A digital sprite is flat colour, a photo's grain makes neighbours differ. About
+ * 128 rows spread over the picture, and at most `PHOTO_PAIRS` pairs, are enough.
  */
 function looksPhotographed(picture: Picture, piece: Uint8Array): boolean {
   const { width, height, data } = picture;
   let pairs = 0;
   let same = 0;
-  for (let y = 0; y < height; y += 4) {
+  const step = Math.max(1, Math.floor(height / 128));
+  for (let y = 0; y < height && pairs < PHOTO_PAIRS; y += step) {
     for (let x = 0, i = y * width; x + 1 < width; x++, i++) {
       if (!piece[i] || !piece[i + 1]) continue;
       pairs++;
@@ -222,12 +226,15 @@ function isOutline(fg: Uint8Array, width: number, height: number, kept: KeptPiec
 /**
  * When what stands out from a flat border is a sheet of paper with a drawing on it (a photo of a page on a table,
  * `findPaper`), the page found (for the ink method), else null: first a cheap look, a piece covering at least a
- * fifth of the picture and 60 % of its box.
+ * fifth of the picture and 60 % of its box, or a twentieth and photographed.
  */
 function sheetOf(picture: Picture, piece: LargestPiece): FoundPaper | null {
   const { width, height } = picture;
   const [x0, y0, x1, y1] = piece.box;
-  if (piece.area < 0.2 * width * height || piece.area < 0.6 * (x1 - x0) * (y1 - y0)) return null;
+  const boxy = piece.area >= 0.2 * width * height && piece.area >= 0.6 * (x1 - x0) * (y1 - y0);
+  // Or a photo in a flat digital margin of about its paper's colour (a canvas widened with a picked colour): what
+  // stands out is the unevenly lit part of the paper, not boxy, but photographed.
+  if (!boxy && !(piece.area >= 0.05 * width * height && looksPhotographed(picture, piece.mask))) return null;
   const grey = darkestChannel(picture);
   const paper = findPaper(picture, grey);
   return paper ? { grey, paper } : null;

@@ -6,6 +6,10 @@ import { morphology } from './morphology.ts';
 
 /** Least share of the picture the backdrop (joined to the border, of the border's colour) must cover. */
 const LEAST_BACKDROP = 0.01;
+/** A border this flat (`estimateBorderColour`'s share within 2 levels) with no spread is a digital margin. */
+const EXACT_FLAT = 0.95;
+/** The backdrop's tolerance on a digital margin (|ΔR| + |ΔG| + |ΔB|): its own colour, up to rounding. */
+const EXACT_TOLERANCE = 2;
 /** Least share of its smallest enclosing box, at any turn, that a sheet fills: a page is a quadrilateral. */
 const LEAST_FILL = 0.85;
 /** Least grey level of a page (its commonest): paper is light; a darker full box is a picture, not a page. */
@@ -23,14 +27,15 @@ const EDGE_MARGIN = 2;
  * Why: the adaptive threshold reads the step from the page to a darker (or brighter) backdrop as a line of ink all
  * along the page's edge, and filling the drawing's outline then fills the whole page (a mask of half the picture,
  * or "all foreground"). The backdrop is every pixel joined to the border (4-connected) whose colour lies within
- * max(48, 2 × the border's spread) of the border's median colour (|ΔR| + |ΔG| + |ΔB|); in the usual photo that is
- * the paper itself. The sheet is the largest remaining piece with its holes filled, and is taken for a page only
+ * max(48, 2 × the border's spread) of the border's median colour (|ΔR| + |ΔG| + |ΔB|), or within 2 on a digital
+ * margin (a border of one exact colour, which may be near the paper's); in the usual photo that is the paper itself. The sheet is the largest remaining piece with its holes filled, and is taken for a page only
  * when the backdrop covers at least 1 % of the picture (a margin a few pixels wide round a turned page covers
  * 3–5 %), the sheet a fifth, the sheet fills at least 85 % of the smallest box that holds it at any turn (a page
  * is a quadrilateral, turned a little in the photo; a character, what remains when the border is paper, rarely
  * fills a box so), its commonest grey level is light (at least 100: paper, even in a dim photo) and it holds a
  * drawing (`holdsDrawing`). It is then eroded by 2 px (a drawing that reaches the page's edge loses those 2 px
- * there). On a transparent border the sheet is the opaque part, with the same tests.
+ * there), but not in a digital margin, whose edge is sharp. On a transparent border the sheet is the opaque part,
+ * with the same tests.
  * @param picture The photo (RGBA, image pixels).
  * @param grey Its grey levels, `width * height`, 0 = black, row-major (the ink method's darkest channel).
  * @returns The sheet (`width * height` 0/1, row-major) and the page's grey level, or null.
@@ -40,7 +45,10 @@ export function findPaper(picture: Picture, grey: Uint8Array): { readonly sheet:
   const { width, height, data } = picture;
   const border = estimateBorderColour(picture);
   if (border.transparent > 0) return opaquePage(picture, grey);
-  const tolerance = Math.max(48, 2 * border.spread);
+  // A digital margin repeats one colour exactly: only that colour is backdrop, however near the paper's it is. Its
+  // edge against the photo is sharp, with no shadow to keep clear: the sheet is not eroded.
+  const digital = border.spread === 0 && border.flat >= EXACT_FLAT;
+  const tolerance = digital ? EXACT_TOLERANCE : Math.max(48, 2 * border.spread);
   const near = new Uint8Array(width * height);
   for (let i = 0, j = 0; i < near.length; i++, j += 4) {
     near[i] = Math.abs(data[j] - border.r) + Math.abs(data[j + 1] - border.g) + Math.abs(data[j + 2] - border.b) <= tolerance ? 1 : 0;
@@ -64,7 +72,7 @@ export function findPaper(picture: Picture, grey: Uint8Array): { readonly sheet:
     const r = pieces.runs;
     if (r[4 * k + 3] === best) sheet.fill(1, r[4 * k] * width + r[4 * k + 1], r[4 * k] * width + r[4 * k + 2]);
   }
-  return pageOf(sheet, grey, width, height);
+  return pageOf(sheet, grey, width, height, digital ? 0 : EDGE_MARGIN);
 }
 
 /**
@@ -76,16 +84,16 @@ function opaquePage(picture: Picture, grey: Uint8Array): { readonly sheet: Uint8
   const opaque = new Uint8Array(width * height);
   let area = 0;
   for (let i = 0; i < opaque.length; i++) area += opaque[i] = data[4 * i + 3] >= 128 ? 1 : 0;
-  return area >= LEAST_SHEET * width * height ? pageOf(opaque, grey, width, height) : null;
+  return area >= LEAST_SHEET * width * height ? pageOf(opaque, grey, width, height, EDGE_MARGIN) : null;
 }
 
 /**
  * The piece as a page with a drawing on it, or null: its holes filled, it must fill at least 85 % of the smallest
  * box that holds it at any turn, its commonest grey level be light (at least 100) and it hold a drawing
- * (`holdsDrawing`); it is then eroded by 2 px.
+ * (`holdsDrawing`); it is then eroded by `margin` px.
  * `piece`: `width * height` 0/1, row-major (not changed); `grey`: the picture's grey levels, same layout.
  */
-function pageOf(piece: Uint8Array, grey: Uint8Array, width: number, height: number): { readonly sheet: Uint8Array; readonly page: number } | null {
+function pageOf(piece: Uint8Array, grey: Uint8Array, width: number, height: number, margin: number): { readonly sheet: Uint8Array; readonly page: number } | null {
   const filled = fillHoles(piece, width, height);
   let area = 0;
   let [x0, x1, y0, y1] = [width, 0, height, 0];
@@ -99,7 +107,7 @@ function pageOf(piece: Uint8Array, grey: Uint8Array, width: number, height: numb
   if (area === 0 || area < LEAST_FILL * smallestTurnedBox(filled, width, height, x0, x1, y0, y1)) return null;
   const page = paperLevel(grey, filled);
   if (page < LEAST_PAGE_GREY || !holdsDrawing(grey, filled, page)) return null;
-  return { sheet: morphology(filled, width, height, 'erode', EDGE_MARGIN), page };
+  return { sheet: margin > 0 ? morphology(filled, width, height, 'erode', margin) : filled, page };
 }
 
 /**

@@ -108,6 +108,34 @@ describe('a page photographed on a table', () => {
   }
 });
 
+// Bug: a photo on a canvas widened with a picked colour (here its top-left pixel's, near the paper's): the margin's
+// colour was taken for the background with the tolerance of a photo's (48), so char1's paper, darker on the right,
+// stood out and the mask took it in (the metamorphic test's translate: end joints 264 px off). A flat digital margin
+// is backdrop only in its exact colour, the photo is found as the page and the drawing looked for on it alone.
+describe('a photo in a flat margin of about its paper’s colour', () => {
+  it('gives the photo’s own mask, moved (up to a few pixels where the paper has the margin’s exact colour)', async () => {
+    for (const name of drawingNames) {
+      const photo = await loadPicture(drawingPath(name, 'texture.png'));
+      const [dx, dy] = [13, 7];
+      const width = photo.width + dx + 7;
+      const height = photo.height + dy + 5;
+      const data = new Uint8Array(4 * width * height);
+      for (let i = 0; i < width * height; i++) data.set(photo.data.subarray(0, 4), 4 * i);
+      for (let y = 0; y < photo.height; y++) data.set(photo.data.subarray(4 * y * photo.width, 4 * (y + 1) * photo.width), 4 * ((y + dy) * width + dx));
+      const own = computeMask(photo).mask.data;
+      const padded = computeMask({ width, height, data }).mask.data;
+      let differ = 0;
+      for (let y = 0; y < height; y++) {
+        for (let x = 0; x < width; x++) {
+          const inside = x >= dx && y >= dy && x - dx < photo.width && y - dy < photo.height;
+          if (padded[y * width + x] !== (inside ? own[(y - dy) * photo.width + x - dx] : 0)) differ++;
+        }
+      }
+      expect(differ, name).toBeLessThanOrEqual(4);
+    }
+  });
+});
+
 describe('a digital picture is not taken for a photographed page', () => {
   /** A light card turned 7° on transparency, with a dark stick figure drawn on it; `grain` adds ±grain levels of noise. */
   const card = (grain: number): Picture => {

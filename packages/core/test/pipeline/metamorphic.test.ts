@@ -14,15 +14,18 @@
 //   side of a pruning threshold). Most of what is left is the skeleton's sensitivity to where the samples fall. End
 //   joints are the score-weighted mean near the cap score's winner (`smoothCapCentre`), which moves with the samples
 //   far less than the winner did (ends of the 12 sprites: 0.33–2.75 px, within 2 px on 9; before, 0.46–6.82, on 7).
-// - drawings (photos on paper, ink masks): translated twice, on a sheet of flat paper (the top-left pixel's colour)
-//   and on the paper mirrored across the edges (`translate(…, 'mirror')`). Their ink touches the picture's border,
-//   and what lies beyond it is unknown: the padded mask differs near those contacts (on flat paper the step from the
-//   margin to char1's darker paper reads as ink along the old right edge and, with the hand touching that edge,
-//   closes the background above it into the mask; on mirrored paper char1's hand parts into fingers and char2's head
-//   on the top edge grows a bump: `null`), and the adaptive threshold sees a different neighbourhood near the old
-//   edges, so the outline changes a little there and the resampling shifts along it. On flat paper char2–4 keep
-//   their counts (1.9–4.2 px). So each drawing is also run as its own silhouette (the ink mask as an alpha picture), where
-//   translate and rotate are exact like the sprites'.
+// - drawings (photos on paper, ink masks): translated twice, on a flat digital margin (the top-left pixel's colour)
+//   and on the paper mirrored across the edges (`translate(…, 'mirror')`). In the flat margin the photo is found as a
+//   page (`findPaper`: a digital margin is backdrop only in its exact colour) and the drawing is looked for on it
+//   alone, so char1, char3 and char4 come out exact; char2's paper has 141 pixels of the margin's exact colour at the
+//   corner, which join the margin, one pixel of the mask differs and the end joint of its hand, a thin stroke with
+//   fingers, moves to another finger (15.7 px). Before, the step from the margin to char1's darker paper read as ink
+//   along the old right edge and closed the background above its hand into the mask (264 px). On mirrored paper
+//   what lies beyond the border is made up: char1's hand, touching the right edge, parts into fingers and char2's
+//   head on the top edge grows a bump (`null`), and the adaptive threshold sees a different neighbourhood near the
+//   old edges, so the outline changes a little there and the resampling shifts along it. So each drawing is also
+//   run as its own silhouette (the ink mask as an alpha picture), where translate and rotate are exact like the
+//   sprites'.
 import { describe, expect, it } from 'vitest';
 import { buildRig, type Rig, type RigOptions } from '../../src/pipeline/buildRig.ts';
 import { checkSkeleton } from '../../src/check/checkSkeleton.ts';
@@ -80,11 +83,11 @@ const drawings: Record<string, Bounds> = {
   // hand then parts into two fingers (6 ends, 4 branch points; 5 ends within 10.1 px while edges were capped at 8 px).
   // ×2: the head's end joint, under spiky hair (a crown of near-equal cap scores), moves 5.79 px (3.48 before
   // `smoothCapCentre`).
-  char1: { [shift.name]: [null, null], [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [6, 5.5] }, // ×2: 5.79, 4.88
+  char1: { [shift.name]: [exact, exact], [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [6, 5.5] }, // ×2: 5.79, 4.88
   // ×2: a hand drawn as one thin stroke with fingers (2 px wide): 6.56 px (5.71 before).
-  char2: { [shift.name]: [4.5, 1.5], [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [7, 3] }, // 4.17, 1.44; 6.56, 2.55
-  char3: { [shift.name]: [2.5, 1.5], [shiftOnPaper.name]: [5, 2.5], [rotate90.name]: [turned, turned], [scale2.name]: [4, 3.5] }, // 1.94, 1.25; 4.75, 1.96; 3.46, 2.91
-  char4: { [shift.name]: [2.5, 2.5], [shiftOnPaper.name]: [7, 1.5], [rotate90.name]: [turned, turned], [scale2.name]: [2.5, 1] }, // 2.08, 2.02; 6.69, 1.28; 1.87, 0.72
+  char2: { [shift.name]: [16, 3], [shiftOnPaper.name]: [null, null], [rotate90.name]: [turned, turned], [scale2.name]: [7, 3] }, // 15.73, 2.94; 6.56, 2.55
+  char3: { [shift.name]: [exact, exact], [shiftOnPaper.name]: [5, 2.5], [rotate90.name]: [turned, turned], [scale2.name]: [4, 3.5] }, // 4.75, 1.96; 3.46, 2.91
+  char4: { [shift.name]: [exact, exact], [shiftOnPaper.name]: [7, 1.5], [rotate90.name]: [turned, turned], [scale2.name]: [2.5, 1] }, // 6.69, 1.28; 1.87, 0.72
 };
 /** What the drawings' silhouettes (their ink masks as alpha pictures) meet under scale ×2 (measured). */
 const silhouettesScaled: Record<string, readonly [number, number]> = {
