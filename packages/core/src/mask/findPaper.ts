@@ -28,9 +28,10 @@ const EDGE_MARGIN = 2;
  * along the page's edge, and filling the drawing's outline then fills the whole page (a mask of half the picture,
  * or "all foreground"). The backdrop is every pixel joined to the border (4-connected) whose colour lies within
  * max(48, 2 × the border's spread) of the border's median colour (|ΔR| + |ΔG| + |ΔB|), or within 2 on a digital
- * margin (a border of one exact colour, which may be near the paper's); in the usual photo that is the paper itself. The sheet is the largest remaining piece with its holes filled, and is taken for a page only
- * when the backdrop covers at least 1 % of the picture (a margin a few pixels wide round a turned page covers
- * 3–5 %), the sheet a fifth, the sheet fills at least 85 % of the smallest box that holds it at any turn (a page
+ * margin (a border of one exact colour, which may be near the paper's); in the usual photo that is the paper
+ * itself. The sheet is the largest remaining piece with its holes filled, and is taken for a page only when the
+ * backdrop covers at least 1 % of the picture (a margin a few pixels wide round a turned page covers 3–5 %), the
+ * sheet a fifth, the sheet fills at least 85 % of the smallest box that holds it at any turn (a page
  * is a quadrilateral, turned a little in the photo; a character, what remains when the border is paper, rarely
  * fills a box so), its commonest grey level is light (at least 100: paper, even in a dim photo) and it holds a
  * drawing (`holdsDrawing`). It is then eroded by 2 px (a drawing that reaches the page's edge loses those 2 px

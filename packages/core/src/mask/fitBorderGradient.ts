@@ -23,9 +23,10 @@ const FITS = 4;
 /**
  * Fits a linear colour ramp to the picture's border, robustly: a least-squares plane per channel through the
  * border's opaque pixels, then again (3 times) through those within 24 of the last plane (a character touching the
- * border leaves it). Why: a sprite saved on a gradient (a sky) has no single background colour, and the ink method, which a
- * varying border otherwise selects, is made for photographed paper; a ramp that the border follows to within 2
- * levels is a digital background, and what differs from it is the character. Written by hand: a 3 × 3 solve.
+ * border leaves it). Why: a sprite saved on a gradient (a sky) has no single background colour, and the ink method,
+ * which a varying border otherwise selects, is made for photographed paper; a ramp that the border follows to
+ * within 2 levels is a digital background, and what differs from it is the character. Written by hand: a 3 × 3
+ * solve.
  * @param picture RGBA, image pixels.
  * @returns The ramp, or null when the border has too few opaque pixels or its positions are degenerate.
  * @example const ramp = fitBorderGradient(sprite); if (ramp && ramp.flat >= 0.8) ...
@@ -38,7 +39,7 @@ export function fitBorderGradient(picture: Picture): BorderGradient | null {
   const opaque = Uint8Array.from(keep);
   let coefficients = fitPlanes(picture, ring, keep);
   // Refits through the pixels near the last fit: a dark character on the border pulls the first plane off, and
-  // the first cut keeps some of it; the third fit has let go of it (the test with a block over a third of an edge).
+  // the first cut keeps some of it; later fits let go of it (the test with a block over a third of an edge).
   for (let round = 0; round < FITS - 1 && coefficients; round++) {
     for (let k = 0; k < ring.length; k++) keep[k] = opaque[k] && distance(data, ring[k], width, coefficients) <= NEAR ? 1 : 0;
     coefficients = fitPlanes(picture, ring, keep);
