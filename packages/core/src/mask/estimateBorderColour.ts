@@ -12,8 +12,9 @@ export interface BorderColour {
   readonly transparent: number;
   /**
    * Of the border pixels near the median colour (|ΔR| + |ΔG| + |ΔB| ≤ 24: the background's, not a character's
-   * touching the border), the share within 2 of it, 0 … 1 (1 when none is near): most of a flat digital
-   * background (even saved as JPEG), little of photographed paper, however dim (its grain is everywhere).
+   * touching the border) and 8 px or more from a character's pixel along their side (JPEG rings round a character),
+   * the share within 2 of it, 0 … 1: most of a flat digital background (even saved as JPEG), little of
+   * photographed paper, however dim (its grain is everywhere).
    */
   readonly flat: number;
 }
@@ -44,10 +45,47 @@ export function estimateBorderColour(picture: Picture): BorderColour {
   const b = histogramMedian(hb);
   const hd = new Uint32Array(766);
   for (let k = 0; k < 3 * ring.length; k += 3) hd[Math.abs(rgb[k] - r) + Math.abs(rgb[k + 1] - g) + Math.abs(rgb[k + 2] - b)]++;
-  let near = 0;
-  for (let d = 0; d <= 24; d++) near += hd[d];
-  const flat = near > 0 ? (hd[0] + hd[1] + hd[2]) / near : 1;
-  return { r, g, b, spread: histogramMedian(hd), transparent, flat };
+  return { r, g, b, spread: histogramMedian(hd), transparent, flat: flatShare(picture, r, g, b) };
+}
+
+/** Border pixels within this many pixels (along their side) of a character's pixel are left out of `flat`. */
+const CLEAR = 8;
+/** |ΔR| + |ΔG| + |ΔB| from the median colour beyond which a border pixel is a character's. */
+const NEAR = 24;
+
+/**
+ * `BorderColour.flat`: of the border pixels near the median colour and at least `CLEAR` pixels along their side
+ * from any pixel that is not (a character touching the border, and the ringing a JPEG leaves round it), the share
+ * within 2 of it; the near pixels alone when none is that clear; 1 when none is near.
+ */
+function flatShare(picture: Picture, r: number, g: number, b: number): number {
+  const { width, height, data } = picture;
+  const distance = (i: number) => Math.abs(data[4 * i] - r) + Math.abs(data[4 * i + 1] - g) + Math.abs(data[4 * i + 2] - b);
+  let [clear, clearFlat, near, nearFlat] = [0, 0, 0, 0];
+  // The four sides, each as a run of pixels: start, step between neighbours, count.
+  const sides: [number, number, number][] = [[0, 1, width], [(height - 1) * width, 1, width], [0, width, height], [width - 1, width, height]];
+  for (const [start, step, count] of sides) {
+    let lastFar = -Infinity;
+    const sinceFar = new Float64Array(count);
+    for (let k = 0; k < count; k++) {
+      if (distance(start + k * step) > NEAR) lastFar = k;
+      sinceFar[k] = k - lastFar;
+    }
+    lastFar = Infinity;
+    for (let k = count - 1; k >= 0; k--) {
+      const d = distance(start + k * step);
+      if (d > NEAR) {
+        lastFar = k;
+        continue;
+      }
+      near++;
+      if (d <= 2) nearFlat++;
+      if (Math.min(sinceFar[k], lastFar - k) < CLEAR) continue;
+      clear++;
+      if (d <= 2) clearFlat++;
+    }
+  }
+  return clear > 0 ? clearFlat / clear : near > 0 ? nearFlat / near : 1;
 }
 
 /**

@@ -131,12 +131,16 @@ describe('computeMask on the drawings photographed darker (metamorphic)', () => 
     console.log(`mask IoU at ${factor} of the brightness: ${scores.join(', ')}`);
   });
 
-  it('keeps a flat colour saved as JPEG a flat background (the grain test needs grain everywhere)', async () => {
-    for (const name of kenneyNames.slice(0, 4)) {
-      const sprite = sharp(kenneyPath(name)).flatten({ background: '#c8c8c8' }).jpeg({ quality: 40 });
+  // Counterexample met: adventurer_jump touches its frame, and on blue saved as JPEG (90, 75) the ringing round it
+  // on the border looked like grain (IoU 0.93 → 0.65 with the ink method); the grain test now leaves out border
+  // pixels within 8 px of the sprite.
+  it('keeps a flat colour saved as JPEG a flat background (the grain test needs grain away from the character)', async () => {
+    const cases = [...kenneyNames.slice(0, 4).map((name) => [name, '#c8c8c8', 40] as const), ['adventurer_jump', '#3c8cdc', 90] as const, ['adventurer_jump', '#3c8cdc', 75] as const];
+    for (const [name, colour, quality] of cases) {
+      const sprite = sharp(kenneyPath(name)).flatten({ background: colour }).jpeg({ quality });
       const { data, info } = await sharp(await sprite.toBuffer()).ensureAlpha().raw().toBuffer({ resolveWithObject: true });
       const { method } = computeMask({ width: info.width, height: info.height, data: new Uint8Array(data) });
-      expect(method, name).toBe('background');
+      expect(method, `${name} on ${colour}, JPEG ${quality}`).toBe('background');
     }
   });
 });
