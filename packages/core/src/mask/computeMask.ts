@@ -149,8 +149,6 @@ function checkOptions(options: MaskOptions): void {
  * of their brightness.
  */
 const RAMP_FLAT = 0.8;
-/** Least share of the picture an opaque part must cover to be looked at as a page (`findPaper`'s sheet: a fifth). */
-const PAGE_SHARE = 0.2;
 /** Most share of neighbouring pixels of one exact colour in a photo (the drawings: 0.05–0.53, dim or not; sprites 0.70–0.93). */
 const PHOTO_SAME_COLOUR = 0.6;
 
@@ -189,13 +187,10 @@ function fromAlpha(picture: Picture, options: MaskOptions): MaskResult {
   }
   // A photo of a page whose corners are transparent (turned to straighten it, then saved): the opaque part is the
   // page, not the character (`findPaper`). The drawing on it is found by the ink method, on the page alone. First
-  // a cheap look: a fifth of the picture, 60 % of its box (as `sheetOf`), and photographed (`looksPhotographed`).
-  const [x0, y0, x1, y1] = kept.box;
-  const boxy = kept.area >= PAGE_SHARE * width * height && kept.area >= 0.6 * (x1 - x0) * (y1 - y0);
-  if (options.method !== 'alpha' && boxy && looksPhotographed(picture, fg)) {
-    const grey = darkestChannel(picture);
-    const paper = findPaper(picture, grey);
-    if (paper) return finish(picture, ink(picture, options, { grey, paper }), 'ink', options);
+  // a cheap look: boxy (`isBoxy`) and photographed (`looksPhotographed`).
+  if (options.method !== 'alpha' && isBoxy(kept, width, height) && looksPhotographed(picture, fg)) {
+    const found = foundPaper(picture);
+    if (found) return finish(picture, ink(picture, options, found), 'ink', options);
   }
   return check(picture, fg, kept.area, 'alpha', options, kept.pieceRuns);
 }
@@ -230,11 +225,20 @@ function isOutline(fg: Uint8Array, width: number, height: number, kept: KeptPiec
  */
 function sheetOf(picture: Picture, piece: LargestPiece): FoundPaper | null {
   const { width, height } = picture;
-  const [x0, y0, x1, y1] = piece.box;
-  const boxy = piece.area >= 0.2 * width * height && piece.area >= 0.6 * (x1 - x0) * (y1 - y0);
   // Or a photo in a flat digital margin of about its paper's colour (a canvas widened with a picked colour): what
   // stands out is the unevenly lit part of the paper, not boxy, but photographed.
-  if (!boxy && !(piece.area >= 0.05 * width * height && looksPhotographed(picture, piece.mask))) return null;
+  if (!isBoxy(piece, width, height) && !(piece.area >= 0.05 * width * height && looksPhotographed(picture, piece.mask))) return null;
+  return foundPaper(picture);
+}
+
+/** The piece covers a fifth of the picture and 60 % of its box: it may be a page (the cheap look before `findPaper`). */
+function isBoxy(piece: LargestPiece, width: number, height: number): boolean {
+  const [x0, y0, x1, y1] = piece.box;
+  return piece.area >= 0.2 * width * height && piece.area >= 0.6 * (x1 - x0) * (y1 - y0);
+}
+
+/** `findPaper` on the picture, with the grey levels it was found on (what the ink method takes), or null. */
+function foundPaper(picture: Picture): FoundPaper | null {
   const grey = darkestChannel(picture);
   const paper = findPaper(picture, grey);
   return paper ? { grey, paper } : null;

@@ -66,14 +66,16 @@ function flatShare(picture: Picture, r: number, g: number, b: number): number {
   const sides: [number, number, number][] = [[0, 1, width], [(height - 1) * width, 1, width], [0, width, height], [width - 1, width, height]];
   for (const [start, step, count] of sides) {
     let lastFar = -Infinity;
+    const distances = new Float64Array(count);
     const sinceFar = new Float64Array(count);
     for (let k = 0; k < count; k++) {
-      if (distance(start + k * step) > NEAR) lastFar = k;
+      distances[k] = distance(start + k * step);
+      if (distances[k] > NEAR) lastFar = k;
       sinceFar[k] = k - lastFar;
     }
     lastFar = Infinity;
     for (let k = count - 1; k >= 0; k--) {
-      const d = distance(start + k * step);
+      const d = distances[k];
       if (d > NEAR) {
         lastFar = k;
         continue;

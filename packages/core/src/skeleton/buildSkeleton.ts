@@ -144,7 +144,8 @@ function meshInfoOf(mesh: ClassifiedMesh): PruneMesh | null {
   const triangleCount = mesh.triangles.length / 3;
   if (triangleCount === 0) return null;
   const scratch: FloodScratch = { stamp: new Int32Array(triangleCount), stack: new Int32Array(triangleCount), mark: 0 };
-  return { mesh, areas: dualSubtreeAreas(mesh), scratch };
+  let segments: Float64Array | undefined;
+  return { mesh, areas: dualSubtreeAreas(mesh), scratch, outline: () => (segments ??= outlineSegments(mesh)) };
 }
 
 /** A loop needs two interior path points to become three bones between distinct joints. */
@@ -179,7 +180,6 @@ function assemble(
   const pairs = new Map<string, number>();
   const pairOf = (path: readonly number[]) => `${Math.min(path[0], path[path.length - 1])},${Math.max(path[0], path[path.length - 1])}`;
   for (const branch of branches) pairs.set(pairOf(branch.path), (pairs.get(pairOf(branch.path)) ?? 0) + 1);
-  let outline: Float64Array | undefined;
   const context: NodeContext = { axis, degree, settings, meshInfo };
   for (const branch of branches) {
     const { path } = branch;
@@ -188,8 +188,7 @@ function assemble(
     if (settings.bendJoints && meshInfo) {
       const first = placedNode(draft, context, path, 0);
       const last = placedNode(draft, context, path, path.length - 1);
-      outline ??= outlineSegments(meshInfo.mesh);
-      splitBonesLeavingShape(axis, path, splits, first, last, outline);
+      splitBonesLeavingShape(axis, path, splits, first, last, meshInfo.outline());
     }
     let from = nodeJointOf(draft, context, path, 0);
     let previous = 0;
@@ -307,7 +306,7 @@ function nodePlacement({ axis, degree, settings, meshInfo }: NodeContext, path: 
       y = tip.y;
       triangle = tip.triangle;
     } else if (tip) {
-      const cap = placeEndJoint(axis, meshInfo.mesh, towardEnd, tip, meshInfo.scratch, degree[towardEnd[0]] === 1);
+      const cap = placeEndJoint(axis, meshInfo.mesh, towardEnd, tip, meshInfo.scratch, meshInfo.outline(), degree[towardEnd[0]] === 1);
       x = cap.x;
       y = cap.y;
       triangle = cap.triangle;

@@ -4,7 +4,6 @@ import type { FloodScratch } from './floodTriangles.ts';
 import { placeBranchJoint } from './placeBranchJoint.ts';
 import { circumcircle, type Circle } from './circumcircle.ts';
 import { triangleContains } from '../pick/triangleContains.ts';
-import { outlineSegments } from '../math/outlineSegments.ts';
 import { smoothCapCentre } from './smoothCapCentre.ts';
 
 /**
@@ -68,13 +67,14 @@ export interface EndJoint {
  * @param path Axis vertex ids of the terminal branch from its branch point (or other end) to the end.
  * @param tip The limb's tip and end direction (`findLimbTip` on the same path).
  * @param scratch Flood arrays sized to the mesh's triangle count (overwritten).
+ * @param segments The mesh's outline, `[x0, y0, x1, y1, ...]` per edge (`outlineSegments`), image pixels.
  * @param fromEnd True when `path[0]` is an end too (a skeleton without branch points): the shape's largest disc, when
  *   a limb sticks out of it towards this end, then also bounds the joint's depth (`bodyCentre`). Default false.
  * @returns The joint's position and a triangle holding it; the axis end and the tip's side triangle when no
  *   candidate qualifies.
- * @example placeEndJoint(axis, mesh, [0, 5, 6, 7], tip, scratch) // { x: 44.1, y: 36.2, triangle: 17 }
+ * @example placeEndJoint(axis, mesh, [0, 5, 6, 7], tip, scratch, outlineSegments(mesh)) // { x: 44.1, y: 36.2, triangle: 17 }
  */
-export function placeEndJoint(axis: ChordalAxis, mesh: TriMesh, path: readonly number[], tip: LimbTip, scratch: FloodScratch, fromEnd = false): EndJoint {
+export function placeEndJoint(axis: ChordalAxis, mesh: TriMesh, path: readonly number[], tip: LimbTip, scratch: FloodScratch, segments: Float64Array, fromEnd = false): EndJoint {
   const end = path[path.length - 1];
   const base = path[0];
   const body = fromEnd ? bodyCentre(axis, mesh, path, tip) : null;
@@ -114,7 +114,7 @@ export function placeEndJoint(axis: ChordalAxis, mesh: TriMesh, path: readonly n
   // Last, the score-weighted mean near the winner, with exact distances: continuous in the outline's samples.
   const allowed = (x: number, y: number) => Math.hypot(x - baseX, y - baseY) >= closest && !(body && Math.hypot(x - body.x, y - body.y) < body.closest);
   const search = { dx, dy, sizeWeight: 1 + capWeight, region: scratch.stack, count, allowed };
-  return smoothCapCentre(mesh, outlineSegments(mesh), best.x, best.y, search) ?? { x: best.x, y: best.y, triangle: best.triangle };
+  return smoothCapCentre(mesh, segments, best.x, best.y, search) ?? { x: best.x, y: best.y, triangle: best.triangle };
 }
 
 /**

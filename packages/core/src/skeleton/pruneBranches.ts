@@ -2,7 +2,7 @@ import type { ChordalAxis, TriMesh } from '../types.ts';
 import type { AxisBranches, Branch } from './traceBranches.ts';
 import type { DualSubtreeAreas } from './dualSubtreeAreas.ts';
 import { circumcircle, type Circle } from './circumcircle.ts';
-import { outlineSegments, signedClearance } from '../math/outlineSegments.ts';
+import { signedClearance } from '../math/outlineSegments.ts';
 import { areaBeyond } from './areaBeyond.ts';
 import { chordOfVertex } from './chordOfVertex.ts';
 import { findLimbTip, type FloodScratch } from './findLimbTip.ts';
@@ -25,6 +25,8 @@ export interface PruneMesh {
   readonly mesh: TriMesh;
   readonly areas: DualSubtreeAreas;
   readonly scratch: FloodScratch;
+  /** The mesh's outline segments (`outlineSegments`), computed on the first call and shared by every later one. */
+  readonly outline: () => Float64Array;
 }
 
 /**
@@ -85,8 +87,7 @@ export function pruneBranches(
     attach(first, id);
     attach(last, id);
   });
-  let segments: Float64Array | null = null;
-  const outline = () => (segments ??= outlineSegments(meshInfo!.mesh));
+  const outline = () => meshInfo!.outline();
   /** Prunes, least score first, every terminal branch `score` rates below 1, merging at branch points left with two. */
   const pruneWhere = (score: (path: readonly number[]) => number) => {
     const candidates: { id: number; base: number; score: number }[] = [];
