@@ -52,6 +52,12 @@ export { buildBoneHierarchy, type BoneHierarchy } from './hierarchy/buildBoneHie
 export { poseSkeleton, type SkeletonPose, type PosedSkeleton } from './hierarchy/poseSkeleton.ts';
 export { turnPickedPart } from './hierarchy/turnPickedPart.ts';
 export { computeSkinWeights, type SkinWeights } from './skin/computeSkinWeights.ts';
+export { precomputeJointedSkin, type JointedSkin } from './skin/precomputeJointedSkin.ts';
+export { poseJointedSkin } from './skin/poseJointedSkin.ts';
+export { findSeamBands, type SeamBandOptions } from './skin/findSeamBands.ts';
+export { labelSkinParts } from './skin/labelSkinParts.ts';
+export { partWeights } from './skin/partWeights.ts';
+export { vertexAdjacency, type VertexAdjacency } from './math/vertexAdjacency.ts';
 export { skinVertices } from './skin/skinVertices.ts';
 export { solveIK, type IKOptions, type IKResult } from './ik/solveIK.ts';
 export { limbChain } from './ik/limbChain.ts';

@@ -21,7 +21,7 @@ type Hone = {
   setTime(t: number): void;
   play(on: boolean): void;
   timelinePoint(t: number, row?: number): P;
-  setDeformMode(mode: 'smooth' | 'rigid'): void;
+  setDeformMode(mode: 'jointed' | 'smooth' | 'rigid'): void;
 };
 declare const window: Window & { __hone: Hone };
 
@@ -225,7 +225,7 @@ describe('animation in the editor', () => {
     expect(meta.pages).toBe(Math.round(anim.duration * anim.fps));
     expect(meta.pages).toBeGreaterThan(1);
     expect((await hone('exportState')).status).toBe('done');
-    // The preview shows the paper's rigid parts (the default), and so does the export: nothing to explain.
+    // The preview shows the jointed skin (the default), and so does the export: nothing to explain.
     expect(await hone('notice')).toMatch(/^exported 1 file\(s\) in [\d.]+ s$/);
 
     // Smooth in the preview: the export tries smooth skinning, and on char1 falls back to rigid parts, saying why.

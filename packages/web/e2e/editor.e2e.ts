@@ -20,7 +20,7 @@ type Hone = {
   toClient(x: number, y: number): { x: number; y: number };
   pick(x: number, y: number): { bone: number; pivotJoint: number; tipJoint: number; triangles: number[] } | null;
   setLayer(name: string, on: boolean): void;
-  setDeformMode(mode: 'smooth' | 'rigid'): void;
+  setDeformMode(mode: 'jointed' | 'smooth' | 'rigid'): void;
 };
 declare const window: Window & { __hone: Hone };
 

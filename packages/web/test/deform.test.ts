@@ -26,7 +26,7 @@ describe('deformation in the editor (the cross)', () => {
   let centre: { x: number; y: number };
   beforeEach(async () => {
     ed = new Editor(strokePipeline());
-    ed.setDeformMode('smooth'); // these tests pin the smooth skinning; the default is the paper's rigid mode
+    ed.setDeformMode('smooth'); // these tests pin the smooth skinning; the default is the jointed skin (tested below)
     await ed.openStroke(crossStroke());
     await flush();
     tip = jointNear(ed, 470, 300);
@@ -128,5 +128,46 @@ describe('deformation in the editor (the cross)', () => {
     ed.undo();
     expect(ed.deformation()!.hierarchy.root).toBe(oldRoot);
     expect(ed.current.pose).toHaveLength(1);
+  });
+});
+
+describe('the jointed skin, the editor default (the cross)', () => {
+  it('an FK drag on the arm: the arm’s tip follows its bone exactly, and the seam stays whole where rigid parts tear', async () => {
+    const ed = new Editor(strokePipeline());
+    expect(ed.deformMode).toBe('jointed');
+    await ed.openStroke(crossStroke());
+    await flush();
+    const tip = jointNear(ed, 470, 300);
+    const d = ed.deformation()!;
+    expect(d.jointedSkin).not.toBeNull();
+    const j = ed.posed()!.joints;
+    const from = { x: (j[2 * tip] + j[2 * d.hierarchy.jointParent[tip]]) / 2, y: (j[2 * tip + 1] + j[2 * d.hierarchy.jointParent[tip] + 1]) / 2 };
+    drag(ed, from, { x: from.x, y: from.y + 60 });
+    expect(ed.current.pose.length).toBe(1);
+    // The rest vertex nearest the tip joint, where the posed tip joint now is: jointed keeps it on its bone.
+    const rest = d.mesh.vertices;
+    let v = 0;
+    for (let u = 1; u < rest.length >> 1; u++) if (Math.hypot(rest[2 * u] - j[2 * tip], rest[2 * u + 1] - j[2 * tip + 1]) < Math.hypot(rest[2 * v] - j[2 * tip], rest[2 * v + 1] - j[2 * tip + 1])) v = u;
+    const offset = (mode: 'jointed' | 'smooth' | 'rigid') => {
+      ed.setDeformMode(mode);
+      const shown = ed.shown()!;
+      const restOffset = Math.hypot(rest[2 * v] - j[2 * tip], rest[2 * v + 1] - j[2 * tip + 1]);
+      return Math.abs(Math.hypot(shown.deformed[2 * v] - shown.joints[2 * tip], shown.deformed[2 * v + 1] - shown.joints[2 * tip + 1]) - restOffset);
+    };
+    expect(offset('jointed')).toBeLessThan(1e-6);
+    // The seam between the arm and the body stays whole: no posed edge of the jointed mesh is stretched 3×, where the rigid one's are.
+    const stretch = (mode: 'jointed' | 'rigid') => {
+      ed.setDeformMode(mode);
+      const p = ed.shown()!.deformed;
+      let worst = 0;
+      const t = d.mesh.triangles;
+      for (let e = 0; e < t.length; e++) {
+        const [a, b] = [t[e], t[e % 3 === 2 ? e - 2 : e + 1]];
+        worst = Math.max(worst, Math.hypot(p[2 * a] - p[2 * b], p[2 * a + 1] - p[2 * b + 1]) / Math.hypot(rest[2 * a] - rest[2 * b], rest[2 * a + 1] - rest[2 * b + 1]));
+      }
+      return worst;
+    };
+    expect(stretch('jointed')).toBeLessThan(3);
+    expect(stretch('rigid')).toBeGreaterThan(3);
   });
 });

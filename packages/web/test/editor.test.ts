@@ -31,7 +31,7 @@ describe('editor tools, headless', () => {
   let ed: Editor;
   beforeEach(async () => {
     ed = new Editor(strokePipeline());
-    ed.setDeformMode('smooth'); // these tests pin the smooth skinning; the default is the paper's rigid mode
+    ed.setDeformMode('smooth'); // these tests pin the smooth skinning; the default is the jointed skin (tested below)
     await drawCross(ed);
   });
 

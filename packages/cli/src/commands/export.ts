@@ -58,12 +58,12 @@ export async function runExport(args: string[], out: Output): Promise<void> {
   const motion = values.motion as MotionName | undefined;
   if (motion !== undefined && !motionNames.includes(motion)) throw new CliError('', `--motion must be one of ${motionNames.join(', ')}`);
   const deformation = values.deformation ?? 'auto';
-  if (!['auto', 'smooth', 'rigid'].includes(deformation)) throw new CliError('', '--deformation must be auto, smooth or rigid');
+  if (!['auto', 'smooth', 'rigid', 'jointed'].includes(deformation)) throw new CliError('', '--deformation must be auto, smooth, rigid or jointed');
   const path = positionals[0];
   const input = await loadInput(path, values);
   const { rig, picture } = input;
   const animation = await aboutFile(path, () => pickAnimation(rig, input.animation, motion, values, out));
-  const chosen = chooseDeformation(rig, animation, { ...input.puppet, ...(deformation === 'auto' ? {} : { deformation: deformation as 'smooth' | 'rigid' }) });
+  const chosen = chooseDeformation(rig, animation, { ...input.puppet, ...(deformation === 'auto' ? {} : { deformation: deformation as 'smooth' | 'rigid' | 'jointed' }) });
   if (chosen.reason && deformation === 'auto') out.stderr(`hone export: note: ${chosen.reason}\n`);
   const texture = cutoutTexture(picture, rig.mask!);
   if (format === 'gltf') {

@@ -15,10 +15,11 @@ Usage:
       largest, each with its skeleton.
   hone pick <rig.json> --at X,Y
       Which part a click at X,Y moves: {bone, pivot, tip, triangles, fallback}.
-  hone pose <picture> --at X,Y --rotate DEG -o out.png [--smooth] [--mesh-out mesh.json] [--detail D] [--no-bends]
+  hone pose <picture> --at X,Y --rotate DEG -o out.png [--smooth|--jointed] [--mesh-out mesh.json] [--detail D] [--no-bends]
            [--cuts cuts.json] [--no-inner-lines] [--behind]
       The picture with the part picked at X,Y turned DEG degrees (clockwise on screen) about its pivot:
-      rigid as in the paper, or --smooth (skinned refined mesh, children carried). With --cuts (or inner
+      rigid as in the paper, --smooth (skinned refined mesh, children carried) or --jointed (parts follow
+      their bones exactly, the joints' seams bend by ARAP). With --cuts (or inner
       lines) a cut part turns in front of the body (--behind: behind it), the body filled in where it was.
   hone pose <picture> --pieces --at X,Y --rotate DEG -o out.png [--min-piece-area F] [--attach P:BONE ...|auto]
       Every piece rigged: the piece under X,Y turns (the paper's pick on its own skeleton), the others stay;
@@ -28,7 +29,7 @@ Usage:
       Inverse kinematics: the limb end nearest X,Y dragged to TX,TY.
   hone pose <picture> --drag X,Y:TX,TY [--pin X,Y ...] -o out.png [--mesh-out mesh.json]
       ARAP: the point at X,Y dragged to TX,TY, the pins held (default pin: the root joint).
-  hone export <picture|project.hone.json> --format gif|apng|png-sequence|spritesheet|gltf -o OUT [--motion wave|walk|jump|sway] [--fps N] [--duration S] [--size WxH] [--background #rrggbb|transparent] [--deformation auto|smooth|rigid]
+  hone export <picture|project.hone.json> --format gif|apng|png-sequence|spritesheet|gltf -o OUT [--motion wave|walk|jump|sway] [--fps N] [--duration S] [--size WxH] [--background #rrggbb|transparent] [--deformation auto|smooth|rigid|jointed]
       Animate the character (a motion preset, default wave, or the project's animation) and write it; -o walk.png with spritesheet also writes walk.json, png-sequence writes OUT-0001.png...; Ctrl+C cancels.
   hone project <picture|project> -o char.hone.json [--motion wave|walk|jump|sway] [--detail D] [--no-bends]
            [--holes|--no-holes] [--pieces [--min-piece-area F]] [--cuts cuts.json] [--no-inner-lines]

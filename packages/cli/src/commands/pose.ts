@@ -4,6 +4,7 @@ import {
   dragWithPins,
   pickPart,
   posePicture,
+  precomputeJointedSkin,
   prepareDeformation,
   rotatePart,
   turnPartSmoothly,
@@ -30,13 +31,14 @@ interface Deformed {
 }
 
 const usage =
-  'pose takes one picture and one of: --at X,Y --rotate DEG [--smooth] | --ik X,Y:TX,TY | --drag X,Y:TX,TY [--pin X,Y ...]; and -o out.png';
+  'pose takes one picture and one of: --at X,Y --rotate DEG [--smooth | --jointed] | --ik X,Y:TX,TY | --drag X,Y:TX,TY [--pin X,Y ...]; and -o out.png';
 
 /**
  * `hone pose <picture> -o out.png` with one of three modes, all in picture pixels:
  * - `--at X,Y --rotate DEG`: the paper's FK — the part a click at X,Y picks turns DEG degrees (clockwise on
  *   screen) about its pivot; rigid on the contour CDT, or with `--smooth` skinned on a refined mesh
- *   (children carried, joints blended);
+ *   (children carried, joints blended), or with `--jointed` on a refined mesh whose parts follow their bones
+ *   exactly and whose seams bend (ARAP);
  * - `--ik X,Y:TX,TY`: the limb end nearest X,Y dragged to TX,TY (IK), skinned;
  * - `--drag X,Y:TX,TY [--pin X,Y ...]`: ARAP manipulation of the refined mesh (default pin: the root joint).
  * `--mesh-out mesh.json` also writes `{rest, deformed, triangles}`. `--cuts cuts.json` and `--no-inner-lines` as for
@@ -49,6 +51,7 @@ export async function runPose(args: string[], _out: Output): Promise<void> {
     at: { type: 'string' },
     rotate: { type: 'string' },
     smooth: { type: 'boolean' },
+    jointed: { type: 'boolean' },
     ik: { type: 'string' },
     drag: { type: 'string' },
     pin: { type: 'string', multiple: true },
@@ -89,9 +92,10 @@ export async function runPose(args: string[], _out: Output): Promise<void> {
     }
     const [x, y] = parsePoint(values.at, '--at');
     const angle = (parseNumber(values.rotate, '--rotate') * Math.PI) / 180;
-    if (values.smooth) {
+    if (values.smooth || values.jointed) {
       const deformation = prepareDeformation(rig, { density });
-      return meshOf(deformation.mesh, turnPartSmoothly(rig, deformation, x, y, angle).vertices);
+      const jointed = values.jointed ? precomputeJointedSkin(deformation.mesh, rig.mesh, rig.skeleton, deformation.hierarchy) : undefined;
+      return meshOf(deformation.mesh, turnPartSmoothly(rig, deformation, x, y, angle, jointed).vertices);
     }
     const part = rig.cuts.length
       ? pickCutPart(rig.skeleton, rig.mesh, rig.axis, rig.cuts, x, y, rig.loopCuts)

@@ -3,6 +3,8 @@ import { buildBoneHierarchy, type BoneHierarchy } from '../hierarchy/buildBoneHi
 import { refineMesh, type RefineOptions } from '../refine/refineMesh.ts';
 import { computeSkinWeights, type SkinWeights } from '../skin/computeSkinWeights.ts';
 import { rigidSkinWeights } from './rigidSkinWeights.ts';
+import { precomputeJointedSkin, type JointedSkin } from '../skin/precomputeJointedSkin.ts';
+import { partWeights } from '../skin/partWeights.ts';
 import { HoneError } from '../errors.ts';
 
 /** Everything needed to pose a character by bone angles: the mesh that deforms and its skinning. */
@@ -17,15 +19,20 @@ export interface Puppet {
    * `smooth`: refined mesh with smooth weights (`refineMesh` + `computeSkinWeights`); `rigid`: the contour
    * CDT, each vertex wholly on the bone whose pick region holds it (the paper's FK, a hinge stretches).
    */
-  readonly deformation: 'smooth' | 'rigid';
+  readonly deformation: 'smooth' | 'rigid' | 'jointed';
+  /**
+   * `jointed` only: the jointed skin (`precomputeJointedSkin`: part cores pinned to their bones, seams solved by
+   * ARAP each frame); `weights` then hold each vertex on its part's bone (what glTF and keyed pins use).
+   */
+  readonly jointed?: JointedSkin;
   /** Joint limits for keyed IK targets, 2 per bone `[min0, max0, ...]` radians (NaN: none); absent: none. */
   readonly limits?: Float64Array;
 }
 
 /** Options of {@link buildPuppet}. */
 export interface PuppetOptions {
-  /** `smooth` (default) or `rigid`; smooth falls back to rigid when refining or skinning fails. */
-  readonly deformation?: 'smooth' | 'rigid';
+  /** `smooth` (default), `jointed` or `rigid`; smooth and jointed fall back to rigid when refining or skinning fails. */
+  readonly deformation?: 'smooth' | 'rigid' | 'jointed';
   /** Density of the refined mesh (see `RefineOptions.density`). */
   readonly density?: RefineOptions['density'];
   /** Root joint of the hierarchy (default: the most central branch point). */
@@ -53,6 +60,15 @@ export function buildPuppet(rig: { readonly mesh: TriMesh; readonly skeleton: Sk
       return { skeleton: rig.skeleton, hierarchy, mesh, weights, deformation: 'smooth', ...limitsOf(options, hierarchy) };
     } catch {
       // A shape the refiner cannot mesh still animates: the paper's rigid parts on the CDT.
+    }
+  }
+  if (options.deformation === 'jointed') {
+    try {
+      const mesh = refineMesh(rig.mesh, options.density === undefined ? {} : { density: options.density });
+      const jointed = precomputeJointedSkin(mesh, rig.mesh, rig.skeleton, hierarchy);
+      return { skeleton: rig.skeleton, hierarchy, mesh, weights: partWeights(jointed.labels, hierarchy.boneHead.length), deformation: 'jointed', jointed, ...limitsOf(options, hierarchy) };
+    } catch {
+      // As for smooth: the paper's rigid parts on the CDT.
     }
   }
   const weights = rigidSkinWeights(rig.mesh, rig.skeleton, hierarchy);

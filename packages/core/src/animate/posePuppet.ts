@@ -1,6 +1,7 @@
 import type { SkeletonPose } from '../hierarchy/poseSkeleton.ts';
 import { poseSkeleton } from '../hierarchy/poseSkeleton.ts';
 import { skinVertices } from '../skin/skinVertices.ts';
+import { poseJointedSkin } from '../skin/poseJointedSkin.ts';
 import type { Puppet } from './buildPuppet.ts';
 
 /** A posed puppet. */
@@ -24,6 +25,6 @@ export interface PosedPuppet {
  */
 export function posePuppet(puppet: Puppet, pose: SkeletonPose): PosedPuppet {
   const posed = poseSkeleton(puppet.hierarchy, puppet.skeleton.joints, pose);
-  const vertices = skinVertices(puppet.mesh.vertices, puppet.weights, posed.transforms);
+  const vertices = puppet.jointed ? poseJointedSkin(puppet.jointed, posed.transforms) : skinVertices(puppet.mesh.vertices, puppet.weights, posed.transforms);
   return { vertices, joints: posed.joints, transforms: posed.transforms };
 }

@@ -53,11 +53,17 @@ export interface ChosenDeformation {
  * fine as `refineMesh`'s default unless `options.density` says otherwise (see `smoothVertexBudget`).
  * @param rig The contour CDT and skeleton (e.g. a `Rig`).
  * @param animation Over the skeleton's bones (as `createMotion` makes it from `buildBoneHierarchy(rig.skeleton)`).
- * @param options `deformation: 'rigid'` skips the smooth try; `'smooth'` keeps smooth whatever folds.
+ * @param options `deformation: 'rigid'` skips the smooth try; `'smooth'` keeps smooth whatever folds; `'jointed'` poses the
+ *   jointed skin (`precomputeJointedSkin`) with no try.
  * @returns The puppet, its posed frames and, when rigid, why.
  * @example const { puppet, frames, reason } = chooseDeformation(rig, motion.animation)
  */
 export function chooseDeformation(rig: { readonly mesh: TriMesh; readonly skeleton: Skeleton }, animation: Animation, options: PuppetOptions = {}): ChosenDeformation {
+  if (options.deformation === 'jointed') {
+    // Asked for: parts follow their bones by construction (no lag); a fold is left out as the editor does.
+    const jointed = buildPuppet(rig, options);
+    return { puppet: jointed, frames: posedFrames(jointed, animation), smoothFolds: 0, ...(jointed.deformation === 'jointed' ? {} : { reason: 'the deformation mesh could not be built: rigid parts used' }) };
+  }
   if (options.deformation !== 'rigid') {
     const smooth = buildPuppet(rig, { ...options, deformation: 'smooth', density: options.density ?? smoothDensity(rig.mesh) });
     const frames = posedFrames(smooth, animation);

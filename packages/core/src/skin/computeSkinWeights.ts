@@ -4,8 +4,7 @@ import { HoneError } from '../errors.ts';
 import { circumcircle } from '../skeleton/circumcircle.ts';
 import type { BoneHierarchy } from '../hierarchy/buildBoneHierarchy.ts';
 import type { DeformationMesh } from '../refine/refineMesh.ts';
-import { labelBoneRegions } from './labelBoneRegions.ts';
-import { cutPartsAtJoints } from './cutPartsAtJoints.ts';
+import { labelSkinParts } from './labelSkinParts.ts';
 import { blendRadii } from './blendRadii.ts';
 import { blendShare } from './blendShare.ts';
 import { tuneBlendBands } from './tuneBlendBands.ts';
@@ -120,16 +119,7 @@ export function computeSkinWeights(mesh: DeformationMesh, cdt: TriMesh, skeleton
   if (!(ratio > 1)) throw new HoneError('BAD_ARGUMENT', `blend ratio ${ratio} is not above 1`);
   if (!(maxTurn > 0)) throw new HoneError('BAD_ARGUMENT', `largest checked turn ${maxTurn} is not above 0`);
   if (!(minBand > 0)) throw new HoneError('BAD_ARGUMENT', `least blend width ${minBand} is not above 0`);
-  const cdtCount = cdt.triangles.length / 3;
-  const vertexCount = mesh.vertices.length >> 1;
-  const triangleLabels = labelBoneRegions(cdt, skeleton, hierarchy);
-  const labels = new Int32Array(vertexCount);
-  for (let v = 0; v < vertexCount; v++) {
-    const t = mesh.cdtTriangle[v];
-    if (!(t >= 0 && t < cdtCount)) throw new HoneError('BAD_ARGUMENT', `mesh vertex ${v} links to CDT triangle ${t} of ${cdtCount}`);
-    labels[v] = triangleLabels[t];
-  }
-  cutPartsAtJoints(mesh, cdt.vertices, labels, skeleton.joints, hierarchy);
+  const labels = labelSkinParts(mesh, cdt, skeleton, hierarchy);
   const border = blendRadii(mesh, labels, skeleton.joints, hierarchy, 2, 0).inner;
   const pivots = new Float64Array(2 * (boneCount + 1));
   for (let b = 0; b < boneCount; b++) {

@@ -1,5 +1,6 @@
 import type { TriMesh } from '../types.ts';
 import type { BoneHierarchy } from '../hierarchy/buildBoneHierarchy.ts';
+import { vertexAdjacency } from '../math/vertexAdjacency.ts';
 
 /**
  * Moves each bone's part border onto its limb root (a chord across the limb), where that brings it nearer the pivot.
@@ -224,23 +225,4 @@ function borderRadius(triangles: Uint32Array, p: Float64Array, inSet: (v: number
     best = Math.max(best, Math.hypot(p[2 * a] - x, p[2 * a + 1] - y), Math.hypot(p[2 * b] - x, p[2 * b + 1] - y));
   }
   return best;
-}
-
-/** Vertex-to-vertex adjacency (CSR) of a triangle mesh; interior edges appear twice, which the flood fill tolerates. */
-function vertexAdjacency(triangles: Uint32Array, vertexCount: number): { starts: Int32Array; others: Int32Array } {
-  const starts = new Int32Array(vertexCount + 1);
-  for (let e = 0; e < triangles.length; e++) {
-    starts[triangles[e] + 1]++;
-    starts[triangles[e % 3 === 2 ? e - 2 : e + 1] + 1]++;
-  }
-  for (let v = 0; v < vertexCount; v++) starts[v + 1] += starts[v];
-  const next = starts.slice(0, vertexCount);
-  const others = new Int32Array(2 * triangles.length);
-  for (let e = 0; e < triangles.length; e++) {
-    const a = triangles[e];
-    const b = triangles[e % 3 === 2 ? e - 2 : e + 1];
-    others[next[a]++] = b;
-    others[next[b]++] = a;
-  }
-  return { starts, others };
 }

@@ -51,10 +51,11 @@ export class Editor {
   /** The deformation vertex held in an ARAP drag. */
   arapHandle: number | null = null;
   /**
-   * The paper's rigid regions (default: each part follows its bone exactly) or smooth skinning (blended
-   * joints; core's weights still let long limbs lag behind their bones, so it is opt-in for now).
+   * Jointed (default: each part follows its bone exactly and the seams bend, solved by ARAP), smooth skinning
+   * (blended joints that never fold, but a limb hung from a pivot deep in the body lags its bone) or the
+   * paper's rigid regions (the seams tear).
    */
-  deformMode: DeformMode = 'rigid';
+  deformMode: DeformMode = 'jointed';
   /** How near (image pixels) the pointer must be to a joint or pin to grab it; the page sets it from its zoom. */
   grabRadius = 12;
   stroke: readonly number[] | null = null;

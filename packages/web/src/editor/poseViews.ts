@@ -10,9 +10,9 @@ import { foldPose, posePoints, restPose, type FoldedPose, type PosedPoints } fro
 import type { PoseEdit } from '../model/types.ts';
 import type { Editor } from './Editor.ts';
 
-/** The skinning weights of `d` for a deformation mode (smooth: blended joints; rigid: the paper's regions). */
+/** The skinning weights of `d` for a deformation mode (jointed: parts, posed by `posePoints`' seam solve; smooth: blended joints; rigid: the paper's regions). */
 export function weightsOf(d: Deformation, mode: DeformMode): Deformation['rigid'] {
-  return mode === 'smooth' ? d.smooth : d.rigid;
+  return mode === 'smooth' ? d.smooth : mode === 'jointed' ? d.jointed : d.rigid;
 }
 
 /** What the pose edits apply to: the animation's pose at `time` (seconds) when it has keys, else the rest pose. */

@@ -3,11 +3,17 @@ import { estimateRefinedVertices } from '../../../core/src/refine/estimateRefine
 import { buildBoneHierarchy, type BoneHierarchy } from '../../../core/src/hierarchy/buildBoneHierarchy.ts';
 import { computeSkinWeights, type SkinWeights } from '../../../core/src/skin/computeSkinWeights.ts';
 import { labelBoneRegions } from '../../../core/src/skin/labelBoneRegions.ts';
+import { precomputeJointedSkin, type JointedSkin } from '../../../core/src/skin/precomputeJointedSkin.ts';
+import { partWeights } from '../../../core/src/skin/partWeights.ts';
 import type { RigData } from './types.ts';
 import { pieceLabels, piecesHierarchy, pieceSkinWeights } from './pieces.ts';
 
-/** How the posed picture follows the bones. */
-export type DeformMode = 'smooth' | 'rigid';
+/**
+ * How the posed picture follows the bones: jointed (each part follows its bone exactly, the seams between parts
+ * bent by ARAP: the default), smooth (core's radial blends: never folds, but a limb whose pivot lies deep in the
+ * body takes only part of its bone's turn) or rigid (the paper's regions: the seams tear).
+ */
+export type DeformMode = 'jointed' | 'smooth' | 'rigid';
 
 /**
  * What the pose deforms, per rig and root: the refined mesh the picture is mapped on, the bone hierarchy,
@@ -18,6 +24,13 @@ export interface Deformation {
   readonly hierarchy: BoneHierarchy;
   readonly smooth: SkinWeights;
   readonly rigid: SkinWeights;
+  /**
+   * The jointed mode's weights: each vertex with its part's bone (core's skin parts), what ARAP edits sculpt
+   * against; posing in this mode solves `jointedSkin` instead (`posePoints`).
+   */
+  readonly jointed: SkinWeights;
+  /** The jointed skin (pins and factored ARAP systems), or null where it could not be built (a piece with too few pins). */
+  readonly jointedSkin: JointedSkin | null;
   /** Number of contour-CDT vertices: deformation vertices `0 .. cdtVertexCount-1` are the CDT's own. */
   readonly cdtVertexCount: number;
 }
@@ -45,9 +58,12 @@ export function deformationOf(rig: RigData, root?: number): Deformation {
     const hierarchy = rig.pieces ? piecesHierarchy({ ...rig, pieces: rig.pieces }, root) : buildBoneHierarchy(rig.skeleton, root);
     const rigid = rigidWeights(mesh, rig, hierarchy);
     const smooth = computeSkinWeights(mesh, rig.mesh, rig.skeleton, hierarchy);
+    const jointedSkin = rig.pieces ? null : jointedSkinOf(mesh, rig, hierarchy);
     d = {
       mesh,
       hierarchy,
+      jointed: jointedSkin ? partWeights(jointedSkin.labels, hierarchy.boneHead.length) : rigid,
+      jointedSkin,
       smooth: rig.pieces ? pieceSkinWeights(mesh, rig.pieces, smooth, rigid) : smooth,
       rigid,
       cdtVertexCount: rig.mesh.vertices.length >> 1,
@@ -79,4 +95,13 @@ function rigidWeights(mesh: DeformationMesh, rig: RigData, hierarchy: BoneHierar
     weights[4 * v] = 1;
   }
   return { bonesPerVertex: 4, bones, weights };
+}
+
+/** The jointed skin of a rig, or null when core cannot build it (then the jointed mode poses as rigid parts). */
+function jointedSkinOf(mesh: DeformationMesh, rig: RigData, hierarchy: BoneHierarchy): JointedSkin | null {
+  try {
+    return precomputeJointedSkin(mesh, rig.mesh, rig.skeleton, hierarchy);
+  } catch {
+    return null;
+  }
 }

@@ -1,6 +1,7 @@
 import { poseSkeleton } from '../../../core/src/hierarchy/poseSkeleton.ts';
 import { turnPickedPart } from '../../../core/src/hierarchy/turnPickedPart.ts';
 import { skinVertices } from '../../../core/src/skin/skinVertices.ts';
+import { poseJointedSkin } from '../../../core/src/skin/poseJointedSkin.ts';
 import type { SkinWeights } from '../../../core/src/skin/computeSkinWeights.ts';
 import type { Deformation } from './deformation.ts';
 import type { PoseEdit, RigData } from './types.ts';
@@ -74,7 +75,10 @@ function applyEdit(rig: RigData, d: Deformation, weights: SkinWeights, pose: Fol
 /** Posed points of a folded pose; `out` (same sizes) is filled in place when given. */
 export function posePoints(rig: RigData, d: Deformation, weights: SkinWeights, pose: FoldedPose, out?: PosedPoints): PosedPoints {
   const posed = poseSkeleton(d.hierarchy, rig.skeleton.joints, pose, out && { joints: out.joints, transforms: scratchTransforms(d) });
-  const deformed = skinVertices(pose.rest, weights, posed.transforms, out?.deformed);
+  // The jointed mode solves its seams (ARAP between the parts' pinned cores); once an ARAP edit has sculpted the
+  // rest, its weights carry the sculpted shape instead (each vertex with its part).
+  const jointed = weights === d.jointed && d.jointedSkin && pose.rest === d.mesh.vertices;
+  const deformed = jointed ? poseJointedSkin(d.jointedSkin!, posed.transforms, out?.deformed) : skinVertices(pose.rest, weights, posed.transforms, out?.deformed);
   return { vertices: deformed.subarray(0, 2 * d.cdtVertexCount), joints: posed.joints, deformed };
 }
 

@@ -1,6 +1,7 @@
 import { Editor } from '../editor/Editor.ts';
 import { toEditorError } from '../editor/PipelineService.ts';
 import type { PictureInfo, RigData } from '../model/types.ts';
+import type { DeformMode } from '../model/deformation.ts';
 import { bindPoints, placePoints } from '../model/barycentric.ts';
 import { GlRenderer, type TextureSource } from '../render/GlRenderer.ts';
 import { defaultLayers, drawOverlay, type Layers } from '../render/drawOverlay.ts';
@@ -307,7 +308,7 @@ export class App {
         if (ed.tool === 'skeleton') ed.skeletonAction((ctx) => setRootEdit(ctx, j));
         else ed.setRoot(j);
       } break;
-      case 'toggle-rigid': ed.setDeformMode(ed.deformMode === 'smooth' ? 'rigid' : 'smooth'); break;
+      case 'toggle-rigid': ed.setDeformMode(ed.deformMode === 'jointed' ? 'smooth' : ed.deformMode === 'smooth' ? 'rigid' : 'jointed'); break;
       case 'cancel': if (this.exporter.job) this.exporter.cancel(); ed.cancel(); ed.lastError = null; this.requestFrame(); break;
       case 'play': this.play(!ed.playing); break;
       case 'loop': ed.setTiming({ loop: !(ed.current.animation?.loop ?? true) }); break;
@@ -381,7 +382,7 @@ export class App {
     click('tool-arap', 'tool-arap');
     click('set-root', 'set-root');
     $('default-root').addEventListener('click', () => this.editor.setRoot(undefined));
-    $('rigid').addEventListener('change', () => this.editor.setDeformMode($<HTMLInputElement>('rigid').checked ? 'rigid' : 'smooth'));
+    $('deform').addEventListener('change', () => this.editor.setDeformMode($<HTMLSelectElement>('deform').value as DeformMode));
     for (const id of ['limit-min', 'limit-max']) $(id).addEventListener('change', () => this.applyLimit());
     $('limit-clear').addEventListener('click', () => {
       const j = this.editor.selectedJoint;

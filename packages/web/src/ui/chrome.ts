@@ -63,7 +63,7 @@ export function updateChrome(app: App): void {
   $('tool-pen').setAttribute('aria-pressed', String(ed.tool === 'pen'));
   $('tool-ik').setAttribute('aria-pressed', String(ed.tool === 'ik'));
   $('tool-arap').setAttribute('aria-pressed', String(ed.tool === 'arap'));
-  $<HTMLInputElement>('rigid').checked = ed.deformMode === 'rigid';
+  $<HTMLSelectElement>('deform').value = ed.deformMode;
   updateSkeletonChrome(app);
   updateCutChrome(app);
   updatePiecesChrome(app);

@@ -83,7 +83,7 @@ export function installHooks(app: App): void {
       }
       return best;
     },
-    setDeformMode(mode: 'smooth' | 'rigid') {
+    setDeformMode(mode: 'jointed' | 'smooth' | 'rigid') {
       ed.setDeformMode(mode);
     },
     get hoveredRegion() {

@@ -27,7 +27,7 @@ export interface ExportRequest {
    * parts; `smooth` (or absent), smooth skinning unless it folds a triangle or a limb lags (`chooseDeformation`:
    * then rigid parts, and the result's note says why).
    */
-  readonly deformation?: 'smooth' | 'rigid';
+  readonly deformation?: 'smooth' | 'rigid' | 'jointed';
   readonly animation: Animation;
   /** Output frame size in pixels; absent: fitted to the character (longest side 512). */
   readonly size?: { readonly width: number; readonly height: number };

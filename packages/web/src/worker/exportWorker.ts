@@ -34,10 +34,10 @@ self.onmessage = async (event: MessageEvent<ExportRequest>) => {
 async function runExport(req: ExportRequest): Promise<{ files: ExportFile[]; note?: string }> {
   post({ type: 'progress', done: 0, total: 1, stage: 'Building the puppet' });
   const { rig, picture, mask, animation, radius } = fullSizeRig(req);
-  const rigid = req.deformation === 'rigid';
-  const chosen = chooseDeformation(rig, animation, { ...(req.root !== undefined ? { root: req.root } : {}), ...(req.limits ? { limits: req.limits } : {}), ...(rigid ? { deformation: 'rigid' as const } : {}) });
+  const asked = req.deformation === 'rigid' || req.deformation === 'jointed' ? req.deformation : undefined;
+  const chosen = chooseDeformation(rig, animation, { ...(req.root !== undefined ? { root: req.root } : {}), ...(req.limits ? { limits: req.limits } : {}), ...(asked ? { deformation: asked } : {}) });
   // Rigid parts asked for are what the preview showed: nothing to explain.
-  const note = rigid ? undefined : chosen.reason;
+  const note = req.deformation === 'rigid' ? undefined : chosen.reason;
   const texture = cutoutTexture(picture, mask, radius);
   if (req.format === 'gltf') {
     const glb = await encodeGlb(chosen.puppet, animation, encodePng(texture), { width: picture.width, height: picture.height });

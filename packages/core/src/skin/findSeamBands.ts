@@ -1,0 +1,123 @@
+import FlatQueue from 'flatqueue';
+import type { TriMesh } from '../types.ts';
+import type { BoneHierarchy } from '../hierarchy/buildBoneHierarchy.ts';
+import { vertexAdjacency } from '../math/vertexAdjacency.ts';
+
+/** Options of {@link findSeamBands}. */
+export interface SeamBandOptions {
+  /** The band's reach on each side of a joint's seam, in the limb's half-widths there (> 0). Default 1.5. */
+  readonly reach?: number;
+  /** Least reach, in mesh spacings (≥ 0). Default 2. */
+  readonly minReach?: number;
+  /** Largest share of a part's depth (its farthest vertex from any seam) a band may take (0–1). Default 1: a band may reach all but the part's deepest vertices. */
+  readonly depthShare?: number;
+}
+
+/**
+ * The seam bands of a labelled deformation mesh: the vertices near a border between two parts, which a jointed
+ * skin leaves free to bend (`precomputeJointedSkin`), the others moving rigidly with their part's bone.
+ *
+ * Each bone's hinge seam (the mesh edges between its subtree's parts and its parent's part) gets a reach on both
+ * sides: `reach` times the limb's half-width at the seam (half the seam's length), at least `minReach` mesh
+ * spacings. A vertex is in a band when its distance along mesh edges (Dijkstra, pixels) to the nearest seam
+ * vertex is under that seam's reach, and under `depthShare` of its own part's depth, so that every part keeps a
+ * core that follows its bone exactly (a stubby hand too). Seams between parts that are not parent and child (a
+ * hand touching a leg) take the narrower reach of the two bones.
+ * @param mesh The deformation mesh (image pixels): vertices `[x0, y0, ...]`, triangles 3 ids each.
+ * @param labels Per vertex, its bone id or -1 (the root's own part), e.g. `labelSkinParts`.
+ * @param hierarchy The bone hierarchy the labels refer to.
+ * @param spacing The mesh's spacing, pixels (> 0).
+ * @param options See {@link SeamBandOptions}.
+ * @returns Per vertex, 1 in a seam band, else 0.
+ * @example const bands = findSeamBands(deformation, labels, hierarchy, deformation.spacing)
+ */
+export function findSeamBands(mesh: TriMesh, labels: Int32Array, hierarchy: BoneHierarchy, spacing: number, options: SeamBandOptions = {}): Uint8Array {
+  const reach = options.reach ?? 1.5;
+  const minReach = (options.minReach ?? 2) * spacing;
+  const depthShare = options.depthShare ?? 1;
+  const { vertices, triangles } = mesh;
+  const vertexCount = labels.length;
+  const boneCount = hierarchy.boneHead.length;
+  const { starts, others } = vertexAdjacency(triangles, vertexCount);
+  const depth = new Int32Array(boneCount);
+  for (const k of hierarchy.order) depth[k] = hierarchy.boneParent[k] >= 0 ? depth[hierarchy.boneParent[k]] + 1 : 1;
+  // The hinge seam's bone of two touching labels: the deeper one when one holds the other, else -2 (a contact).
+  const hingeOf = (a: number, b: number): number => {
+    if (ancestorOf(hierarchy, a, b)) return b;
+    if (ancestorOf(hierarchy, b, a)) return a;
+    return -2;
+  };
+  // Per bone, the farthest apart two of its hinge seam's vertices lie: twice the limb's half-width there.
+  const seamSpan = new Float64Array(boneCount);
+  const seamVertices: number[][] = Array.from({ length: boneCount }, () => []);
+  for (let v = 0; v < vertexCount; v++) {
+    for (let p = starts[v]; p < starts[v + 1]; p++) {
+      const u = others[p];
+      if (labels[u] !== labels[v] && labels[v] >= 0 && hingeOf(labels[v], labels[u]) === labels[v]) {
+        seamVertices[labels[v]].push(v);
+        break;
+      }
+    }
+  }
+  for (let k = 0; k < boneCount; k++) {
+    const seam = seamVertices[k];
+    for (let i = 0; i < seam.length; i++) {
+      for (let j = i + 1; j < seam.length; j++) {
+        seamSpan[k] = Math.max(seamSpan[k], Math.hypot(vertices[2 * seam[i]] - vertices[2 * seam[j]], vertices[2 * seam[i] + 1] - vertices[2 * seam[j] + 1]));
+      }
+    }
+  }
+  const reachOf = (k: number) => Math.max(minReach, (reach * seamSpan[k]) / 2);
+  // Multi-source Dijkstra from every seam vertex, each carrying its seam's reach.
+  const distance = new Float64Array(vertexCount).fill(Infinity);
+  const sourceReach = new Float64Array(vertexCount);
+  const queue = new FlatQueue<number>();
+  for (let v = 0; v < vertexCount; v++) {
+    let best = Infinity;
+    for (let p = starts[v]; p < starts[v + 1]; p++) {
+      const u = others[p];
+      if (labels[u] === labels[v]) continue;
+      const k = hingeOf(labels[v], labels[u]);
+      const r = k >= 0 ? reachOf(k) : Math.min(labels[v] >= 0 ? reachOf(labels[v]) : Infinity, labels[u] >= 0 ? reachOf(labels[u]) : Infinity);
+      best = Math.min(best, r);
+    }
+    if (best === Infinity) continue;
+    distance[v] = 0;
+    sourceReach[v] = best;
+    queue.push(v, 0);
+  }
+  while (queue.length > 0) {
+    const d = queue.peekValue()!;
+    const v = queue.pop()!;
+    if (d > distance[v]) continue;
+    for (let p = starts[v]; p < starts[v + 1]; p++) {
+      const u = others[p];
+      const next = d + Math.hypot(vertices[2 * u] - vertices[2 * v], vertices[2 * u + 1] - vertices[2 * v + 1]);
+      if (next < distance[u]) {
+        distance[u] = next;
+        sourceReach[u] = sourceReach[v];
+        queue.push(u, next);
+      }
+    }
+  }
+  // Each part's depth: its vertex farthest from any seam.
+  const partDepth = new Float64Array(boneCount + 1);
+  for (let v = 0; v < vertexCount; v++) {
+    const slot = labels[v] >= 0 ? labels[v] : boneCount;
+    if (Number.isFinite(distance[v])) partDepth[slot] = Math.max(partDepth[slot], distance[v]);
+  }
+  const bands = new Uint8Array(vertexCount);
+  for (let v = 0; v < vertexCount; v++) {
+    const slot = labels[v] >= 0 ? labels[v] : boneCount;
+    if (distance[v] < sourceReach[v] && distance[v] < depthShare * partDepth[slot]) bands[v] = 1;
+  }
+  return bands;
+}
+
+/** True when bone `a` (or the root part, -1) holds label `b` below it: a is b's strict ancestor. */
+function ancestorOf(hierarchy: BoneHierarchy, a: number, b: number): boolean {
+  if (b < 0 || a === b) return false;
+  if (a < 0) return true;
+  for (let k = hierarchy.boneParent[b]; k >= 0; k = hierarchy.boneParent[k]) if (k === a) return true;
+  return false;
+}

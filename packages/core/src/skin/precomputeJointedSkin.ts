@@ -1,0 +1,53 @@
+import type { Skeleton, TriMesh } from '../types.ts';
+import type { BoneHierarchy } from '../hierarchy/buildBoneHierarchy.ts';
+import type { DeformationMesh } from '../refine/refineMesh.ts';
+import type { ArapPrecomputation } from '../arap/ArapPrecomputation.ts';
+import { precomputeArap } from '../arap/precomputeArap.ts';
+import { labelSkinParts } from './labelSkinParts.ts';
+import { findSeamBands, type SeamBandOptions } from './findSeamBands.ts';
+
+/** A jointed skin: rigid part cores pinned to their bones, the seam bands between them bent by ARAP. */
+export interface JointedSkin {
+  /** Per mesh vertex, its bone id or -1 (the root's own part). */
+  readonly labels: Int32Array;
+  /** Per mesh vertex, 1 when it lies in a seam band (solved), 0 when pinned to its part's bone. */
+  readonly bands: Uint8Array;
+  /** The pinned vertex ids, ascending. */
+  readonly pins: Int32Array;
+  /** Per pin, the transform it follows: a bone id, or the bone count for the root's own transform. */
+  readonly pinTransforms: Uint32Array;
+  /** ARAP's factored systems for these pins (`precomputeArap`). */
+  readonly arap: ArapPrecomputation;
+}
+
+/**
+ * Precomputes a jointed skin: every vertex of a part moves rigidly with its bone, except in a band about each
+ * joint's seam, where the mesh bends as rigidly as possible (ARAP, Igarashi et al. 2005) between the parts.
+ *
+ * Why beside the smooth skin (`computeSkinWeights`): a radial blend about the pivot must start beyond the part's
+ * farthest border point, so where the pivot lies deep in the body (a shoulder at a branch point in the chest), a
+ * limb takes only part of its bone's turn, or none (char1's arms). Here each part's core follows its bone exactly
+ * (as the paper's rigid parts do) and the seam does not tear (as rigid parts do): the band between the cores is
+ * solved each frame. The pins do not change with the pose, so the systems are factored once, here; each frame
+ * is one `solveArap` (two back-substitutions). ARAP does not guarantee against folds; where a part turns into
+ * its neighbour a few band triangles can fold (at most 2 per single bone at ±90° on the shared characters).
+ * @param mesh The deformation mesh (`refineMesh` of `cdt`), image pixels.
+ * @param cdt The contour CDT the skeleton was built on.
+ * @param skeleton The skeleton (joints in image pixels, origin top-left, y down).
+ * @param hierarchy From `buildBoneHierarchy` on `skeleton`.
+ * @param options The bands' reach (`findSeamBands`).
+ * @returns The labels, bands, pins and factored systems.
+ * @throws HoneError `BAD_ARGUMENT` from `labelSkinParts` (a mesh not linked to `cdt`) or `precomputeArap` (a
+ *   mesh piece with fewer than two pins, a singular system).
+ * @example const skin = precomputeJointedSkin(deformation, rig.mesh, rig.skeleton, hierarchy); poseJointedSkin(skin, transforms)
+ */
+export function precomputeJointedSkin(mesh: DeformationMesh, cdt: TriMesh, skeleton: Skeleton, hierarchy: BoneHierarchy, options: SeamBandOptions = {}): JointedSkin {
+  const labels = labelSkinParts(mesh, cdt, skeleton, hierarchy);
+  const bands = findSeamBands(mesh, labels, hierarchy, mesh.spacing, options);
+  const boneCount = hierarchy.boneHead.length;
+  const pinList: number[] = [];
+  for (let v = 0; v < labels.length; v++) if (!bands[v]) pinList.push(v);
+  const pins = Int32Array.from(pinList);
+  const pinTransforms = Uint32Array.from(pinList, (v) => (labels[v] >= 0 ? labels[v] : boneCount));
+  return { labels, bands, pins, pinTransforms, arap: precomputeArap(mesh, pins) };
+}

@@ -1,0 +1,202 @@
+// The jointed skin: part cores pinned to their bones, seam bands bent by ARAP (precomputeJointedSkin, poseJointedSkin).
+import { describe, it, expect, beforeAll } from 'vitest';
+import fc from 'fast-check';
+import { poseSkeleton } from '../../src/hierarchy/poseSkeleton.ts';
+import { skinVertices } from '../../src/skin/skinVertices.ts';
+import { labelBoneRegions } from '../../src/skin/labelBoneRegions.ts';
+import { precomputeJointedSkin, type JointedSkin } from '../../src/skin/precomputeJointedSkin.ts';
+import { poseJointedSkin } from '../../src/skin/poseJointedSkin.ts';
+import { findSeamBands } from '../../src/skin/findSeamBands.ts';
+import { characterNames, loadCharacter, type Character } from './characters.ts';
+import { follow, limbBones, distanceToContour } from './follow.ts';
+
+/** Triangles whose posed signed area is not positive (the mesh's rest orientation). */
+function invertedCount(triangles: Uint32Array, p: Float64Array): number {
+  let count = 0;
+  for (let t = 0; t < triangles.length; t += 3) {
+    const [a, b, c] = [triangles[t], triangles[t + 1], triangles[t + 2]];
+    if (!((p[2 * b + 1] - p[2 * a + 1]) * (p[2 * c] - p[2 * a]) - (p[2 * b] - p[2 * a]) * (p[2 * c + 1] - p[2 * a + 1]) > 0)) count++;
+  }
+  return count;
+}
+
+/** The paper's rigid parts as weights: each vertex with the bone of its CDT triangle's pick region. */
+function rigidWeights(c: Character) {
+  const labels = labelBoneRegions(c.rig.mesh, c.rig.skeleton, c.hierarchy);
+  const n = c.mesh.vertices.length >> 1;
+  const B = c.hierarchy.boneHead.length;
+  const bones = new Uint16Array(4 * n).fill(B);
+  const weights = new Float32Array(4 * n);
+  for (let v = 0; v < n; v++) {
+    const l = labels[c.mesh.cdtTriangle[v]];
+    bones[4 * v] = l < 0 ? B : l;
+    weights[4 * v] = 1;
+  }
+  return { bonesPerVertex: 4, bones, weights };
+}
+
+/**
+ * The mean share of bone k's 90° turn taken by its limb ends (the vertices of k's part or below within the local
+ * half-width of an end joint below k), the angle measured about k's pivot: `follow`'s end share, for any posed mesh.
+ */
+function endShare(c: Character & { jointed: JointedSkin }, k: number, posed: Float64Array): number {
+  const h = c.hierarchy;
+  const { joints, jointKinds } = c.rig.skeleton;
+  const rest = c.mesh.vertices;
+  const below = (l: number) => { for (let q = l; q >= 0; q = h.boneParent[q]) if (q === k) return true; return false; };
+  const ends: number[] = [];
+  for (let b = 0; b < h.boneHead.length; b++) if (below(b) && jointKinds[h.boneTail[b]] === 0) ends.push(h.boneTail[b]);
+  const [px, py] = [joints[2 * h.boneHead[k]], joints[2 * h.boneHead[k] + 1]];
+  let sum = 0;
+  let count = 0;
+  for (let v = 0; v < rest.length >> 1; v++) {
+    if (!below(c.jointed.labels[v])) continue;
+    const [x, y] = [rest[2 * v], rest[2 * v + 1]];
+    const near = ends.some((e) => Math.hypot(x - joints[2 * e], y - joints[2 * e + 1]) <= Math.max(distanceToContour(c.rig.polygon.points, joints[2 * e], joints[2 * e + 1]), 2 * c.mesh.spacing));
+    if (!near) continue;
+    const [qx, qy] = [posed[2 * v] - px, posed[2 * v + 1] - py];
+    sum += Math.atan2((x - px) * qy - (y - py) * qx, (x - px) * qx + (y - py) * qy) / (Math.PI / 2);
+    count++;
+  }
+  return count > 0 ? sum / count : 0;
+}
+
+function turned(c: Character, k: number, angle: number) {
+  const angles = new Float64Array(c.hierarchy.boneHead.length);
+  angles[k] = angle;
+  return poseSkeleton(c.hierarchy, c.rig.skeleton.joints, { angles });
+}
+
+describe('jointed skin on every shared character', () => {
+  const characters = new Map<string, Character & { jointed: JointedSkin }>();
+  beforeAll(async () => {
+    for (const name of characterNames) {
+      const c = await loadCharacter(name);
+      characters.set(name, { ...c, jointed: precomputeJointedSkin(c.mesh, c.rig.mesh, c.rig.skeleton, c.hierarchy) });
+    }
+  }, 120_000);
+
+  it('returns the rest shape exactly at rest, and every part keeps pinned vertices', () => {
+    for (const c of characters.values()) {
+      const rest = poseJointedSkin(c.jointed, poseSkeleton(c.hierarchy, c.rig.skeleton.joints, { angles: new Float64Array(c.hierarchy.boneHead.length) }).transforms);
+      expect(Array.from(rest), c.name).toEqual(Array.from(c.mesh.vertices));
+      const pinnedParts = new Set(Array.from(c.jointed.pins, (v) => c.jointed.labels[v]));
+      const parts = new Set(c.jointed.labels);
+      expect([...parts].filter((l) => !pinnedParts.has(l)), c.name).toEqual([]);
+    }
+  });
+
+  it('property: in any compound pose, every pinned vertex lands exactly where its bone takes it (limb ends follow their bones, unlike the smooth skin)', () => {
+    const names = [...characters.keys()];
+    fc.assert(
+      fc.property(fc.constantFrom(...names), fc.array(fc.double({ min: -Math.PI / 2, max: Math.PI / 2, noNaN: true }), { minLength: 40, maxLength: 40 }), (name, turns) => {
+        const c = characters.get(name)!;
+        const B = c.hierarchy.boneHead.length;
+        const angles = Float64Array.from({ length: B }, (_, k) => turns[k % turns.length]);
+        const { transforms } = poseSkeleton(c.hierarchy, c.rig.skeleton.joints, { angles });
+        const posed = poseJointedSkin(c.jointed, transforms);
+        const rest = c.mesh.vertices;
+        for (let i = 0; i < c.jointed.pins.length; i++) {
+          const v = c.jointed.pins[i];
+          const m = 6 * c.jointed.pinTransforms[i];
+          const [x, y] = [rest[2 * v], rest[2 * v + 1]];
+          expect(Math.abs(posed[2 * v] - (transforms[m] * x + transforms[m + 2] * y + transforms[m + 4]))).toBeLessThan(1e-9);
+          expect(Math.abs(posed[2 * v + 1] - (transforms[m + 1] * x + transforms[m + 3] * y + transforms[m + 5]))).toBeLessThan(1e-9);
+        }
+      }),
+      { numRuns: 40 },
+    );
+  });
+
+  it('each bone alone at ±45° and ±90°: the limb follows its bone and folds far fewer triangles than the paper\'s rigid parts (printed)', () => {
+    const lines: string[] = [];
+    let jointedFolds = 0;
+    let rigidFolds = 0;
+    let followed = 0;
+    let limbs = 0;
+    let smoothFollowed = 0;
+    for (const c of characters.values()) {
+      const rigid = rigidWeights(c);
+      const B = c.hierarchy.boneHead.length;
+      let own = 0;
+      let ownRigid = 0;
+      for (const angle of [Math.PI / 4, -Math.PI / 4, Math.PI / 2, -Math.PI / 2]) {
+        for (let k = 0; k < B; k++) {
+          const { transforms } = turned(c, k, angle);
+          own += invertedCount(c.mesh.triangles, poseJointedSkin(c.jointed, transforms));
+          ownRigid += invertedCount(c.mesh.triangles, skinVertices(c.mesh.vertices, rigid, transforms));
+        }
+      }
+      // A limb's end (hand, foot, head) follows when the vertex nearest its end joint is where its bone takes it (within 1 px).
+      for (const k of limbBones(c)) {
+        limbs++;
+        const { transforms } = turned(c, k, Math.PI / 2);
+        if (endShare(c, k, poseJointedSkin(c.jointed, transforms)) >= 0.9) followed++;
+        if (follow(c, k).endShare >= 0.9) smoothFollowed++;
+      }
+      jointedFolds += own;
+      rigidFolds += ownRigid;
+      lines.push(`${c.name} ${own}/${ownRigid}`);
+    }
+    console.log(`single bones at ±45° and ±90°: folded triangles, jointed / rigid: ${jointedFolds} / ${rigidFolds} (${lines.join(', ')}); limb ends (hand, foot, head) taking 90 % of a 90° turn of their limb's first bone: jointed ${followed} of ${limbs}, smooth ${smoothFollowed}`);
+    // Measured: 56 of 63 (smooth 19); folds 1,260 against 5,634.
+    expect(followed).toBeGreaterThanOrEqual(Math.floor(0.85 * limbs));
+    expect(jointedFolds).toBeLessThan(rigidFolds / 3);
+  });
+
+  it('nothing outside the turned part and its seam bands moves', () => {
+    for (const c of characters.values()) {
+      const h = c.hierarchy;
+      for (const k of limbBones(c)) {
+        const { transforms } = turned(c, k, Math.PI / 2);
+        const posed = poseJointedSkin(c.jointed, transforms);
+        const inside = (l: number) => { for (let q = l; q >= 0; q = h.boneParent[q]) if (q === k) return true; return false; };
+        for (let v = 0; v < c.jointed.labels.length; v++) {
+          if (c.jointed.bands[v] || inside(c.jointed.labels[v])) continue;
+          expect(posed[2 * v], `${c.name} bone ${k} vertex ${v}`).toBe(c.mesh.vertices[2 * v]);
+          expect(posed[2 * v + 1]).toBe(c.mesh.vertices[2 * v + 1]);
+        }
+      }
+    }
+  });
+
+  it('is invariant under turning the whole figure: the root turned with every pin gives the rest shape turned', () => {
+    const c = characters.get('char4')!;
+    const B = c.hierarchy.boneHead.length;
+    const angle = 0.7;
+    const [cx, cy] = [200, 300];
+    const [cos, sin] = [Math.cos(angle), Math.sin(angle)];
+    const transforms = new Float64Array(6 * (B + 1));
+    for (let k = 0; k <= B; k++) transforms.set([cos, sin, -sin, cos, cx - cos * cx + sin * cy, cy - sin * cx - cos * cy], 6 * k);
+    const posed = poseJointedSkin(c.jointed, transforms);
+    const rest = c.mesh.vertices;
+    let worst = 0;
+    for (let v = 0; v < rest.length >> 1; v++) {
+      const x = cx + cos * (rest[2 * v] - cx) - sin * (rest[2 * v + 1] - cy);
+      const y = cy + sin * (rest[2 * v] - cx) + cos * (rest[2 * v + 1] - cy);
+      worst = Math.max(worst, Math.hypot(posed[2 * v] - x, posed[2 * v + 1] - y));
+    }
+    expect(worst).toBeLessThan(1e-6);
+  });
+});
+
+describe('findSeamBands', () => {
+  it('bands a straight limb only near its hinge, within its reach on both sides', async () => {
+    // A strip 0..100 × 0..20, part 0 (the root's) left of x = 50, bone 0 right of it; spacing 5.
+    const xs: number[] = [];
+    for (let y = 0; y <= 20; y += 5) for (let x = 0; x <= 100; x += 5) xs.push(x, y);
+    const cols = 21;
+    const triangles: number[] = [];
+    for (let r = 0; r < 4; r++) for (let q = 0; q < 20; q++) { const a = r * cols + q; triangles.push(a, a + 1, a + cols, a + 1, a + cols + 1, a + cols); }
+    const mesh = { vertices: Float64Array.from(xs), triangles: Uint32Array.from(triangles), neighbors: new Int32Array(triangles.length).fill(-1) };
+    const labels = Int32Array.from({ length: xs.length / 2 }, (_, v) => (xs[2 * v] > 50 ? 0 : -1));
+    const hierarchy = { root: 0, jointParent: Int32Array.of(-1, 0), jointBone: Int32Array.of(-1, 0), boneHead: Uint32Array.of(0), boneTail: Uint32Array.of(1), boneParent: Int32Array.of(-1), order: Uint32Array.of(0) };
+    const bands = findSeamBands(mesh, labels, hierarchy, 5, { reach: 1, minReach: 0 });
+    // The seam spans 20 px (half-width 10): vertices whose distance to a seam vertex is under 10 are banded.
+    for (let v = 0; v < labels.length; v++) {
+      const x = xs[2 * v];
+      const seamDistance = x > 50 ? x - 55 : 50 - x;
+      expect(bands[v], `x ${x}`).toBe(seamDistance < 10 ? 1 : 0);
+    }
+  });
+});
