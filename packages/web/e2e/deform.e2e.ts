@@ -1,4 +1,4 @@
-// Deformation in the editor, in Debian's Chromium: FK over the bone hierarchy (smooth skinning), IK, ARAP.
+// Deformation in the editor, in Debian's Chromium: FK over the bone hierarchy (the default jointed skin), IK, ARAP.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { writeFileSync } from 'node:fs';
@@ -18,6 +18,7 @@ type Hone = {
   deformed(ids?: number[]): P[] | null;
   nearestVertex(x: number, y: number): number;
   setLayer(name: string, on: boolean): void;
+  deformMode: string;
 };
 declare const window: Window & { __hone: Hone };
 
@@ -62,8 +63,11 @@ beforeAll(async () => {
 afterAll(() => session.stop());
 
 describe('deformation', () => {
-  it('FK: turning the upper arm carries the forearm and the hand', async () => {
+  it('FK: turning the upper arm carries the forearm and the hand, and the picture\'s hand follows its bone (the jointed default)', async () => {
+    expect(await hone('deformMode')).toBe('jointed');
     const { hand, elbow, base, far, joints } = await arm('right');
+    const handVertex = await page.evaluate((q) => window.__hone.nearestVertex(q.x, q.y), joints[hand]);
+    const [handRest] = (await page.evaluate((id) => window.__hone.deformed([id]), handVertex))!;
     const before = await shotWithout();
     // A press on the upper arm nearer the elbow: the pivot (the farther end) is the shoulder side.
     const at = { x: joints[base].x + 0.65 * (joints[elbow].x - joints[base].x), y: joints[base].y + 0.65 * (joints[elbow].y - joints[base].y) };
@@ -89,6 +93,12 @@ describe('deformation', () => {
     const turn = (j: number) => Math.atan2(now[j].y - now[base].y, now[j].x - now[base].x) - Math.atan2(joints[j].y - joints[base].y, joints[j].x - joints[base].x);
     expect((((turn(hand) * 180) / Math.PI + 540) % 360) - 180).toBeCloseTo(-35, 0);
     expect(dist(now[hand], now[base])).toBeCloseTo(dist(joints[hand], joints[base]), 1);
+    // The mesh at the hand went round the shoulder with it, to within 3 px of where the bone takes it (it lies in the
+    // seam bands' ARAP solve, not in a pinned core; the smooth skin leaves it some 80 px behind on char1).
+    const [handNow] = (await page.evaluate((id) => window.__hone.deformed([id]), handVertex))!;
+    const [c35, s35] = [Math.cos((-35 * Math.PI) / 180), Math.sin((-35 * Math.PI) / 180)];
+    const carried = { x: now[base].x + c35 * (handRest.x - joints[base].x) - s35 * (handRest.y - joints[base].y), y: now[base].y + s35 * (handRest.x - joints[base].x) + c35 * (handRest.y - joints[base].y) };
+    expect(dist(handNow, carried)).toBeLessThan(3);
     const after = await shotWithout();
     const handC = await toClient(joints[hand]);
     const farC = await toClient(far);

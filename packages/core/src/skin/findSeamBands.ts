@@ -9,8 +9,13 @@ export interface SeamBandOptions {
   readonly reach?: number;
   /** Least reach, in mesh spacings (≥ 0). Default 2. */
   readonly minReach?: number;
-  /** Largest share of a part's depth (its farthest vertex from any seam) a band may take (0–1). Default 1: a band may reach all but the part's deepest vertices. */
+  /**
+   * Largest share of a part's depth (its farthest vertex from any seam) a band may take (0–1), for parts with
+   * bones below them (an upper arm, a chest). Default 1: a band may reach all but the part's deepest vertices.
+   */
   readonly depthShare?: number;
+  /** The same for the parts at the limbs' ends (bones with no child: a hand, a foot, a head). Default 0.5. */
+  readonly endDepthShare?: number;
 }
 
 /**
@@ -20,8 +25,12 @@ export interface SeamBandOptions {
  * Each bone's hinge seam (the mesh edges between its subtree's parts and its parent's part) gets a reach on both
  * sides: `reach` times the limb's half-width at the seam (half the seam's length), at least `minReach` mesh
  * spacings. A vertex is in a band when its distance along mesh edges (Dijkstra, pixels) to the nearest seam
- * vertex is under that seam's reach, and under `depthShare` of its own part's depth, so that every part keeps a
- * core that follows its bone exactly (a stubby hand too). Seams between parts that are not parent and child (a
+ * vertex is under that seam's reach, and under `depthShare` (`endDepthShare` at a limb's end) of its own part's
+ * depth, so that every part keeps a core that follows its bone exactly. Why two shares: the wider a band, the
+ * fewer triangles fold where a limb turned about a pivot deep in the body presses into it (single bones at ±45°
+ * and ±90° on the shared characters: 3,316 folded at 0.5 and 0.5, 1,260 at 1 and 1); but a hand wholly in a band
+ * lags its bone (up to 56 % of its travel at 1 and 1). With 1 and 0.5: 1,376 folded, ends lag 0.7 % of their
+ * travel on the mean, 14 % at most (spikeMan's foot, 7 px). Seams between parts that are not parent and child (a
  * hand touching a leg) take the narrower reach of the two bones.
  * @param mesh The deformation mesh (image pixels): vertices `[x0, y0, ...]`, triangles 3 ids each.
  * @param labels Per vertex, its bone id or -1 (the root's own part), e.g. `labelSkinParts`.
@@ -35,6 +44,7 @@ export function findSeamBands(mesh: TriMesh, labels: Int32Array, hierarchy: Bone
   const reach = options.reach ?? 1.5;
   const minReach = (options.minReach ?? 2) * spacing;
   const depthShare = options.depthShare ?? 1;
+  const endDepthShare = options.endDepthShare ?? 0.5;
   const { vertices, triangles } = mesh;
   const vertexCount = labels.length;
   const boneCount = hierarchy.boneHead.length;
@@ -106,10 +116,14 @@ export function findSeamBands(mesh: TriMesh, labels: Int32Array, hierarchy: Bone
     const slot = labels[v] >= 0 ? labels[v] : boneCount;
     if (Number.isFinite(distance[v])) partDepth[slot] = Math.max(partDepth[slot], distance[v]);
   }
+  // Limb ends: bones with no child (the root's own part is none).
+  const leaf = new Uint8Array(boneCount + 1).fill(1);
+  for (let k = 0; k < boneCount; k++) if (hierarchy.boneParent[k] >= 0) leaf[hierarchy.boneParent[k]] = 0;
+  leaf[boneCount] = 0;
   const bands = new Uint8Array(vertexCount);
   for (let v = 0; v < vertexCount; v++) {
     const slot = labels[v] >= 0 ? labels[v] : boneCount;
-    if (distance[v] < sourceReach[v] && distance[v] < depthShare * partDepth[slot]) bands[v] = 1;
+    if (distance[v] < sourceReach[v] && distance[v] < (leaf[slot] ? endDepthShare : depthShare) * partDepth[slot]) bands[v] = 1;
   }
   return bands;
 }

@@ -29,8 +29,10 @@ export interface JointedSkin {
  * limb takes only part of its bone's turn, or none (char1's arms). Here each part's core follows its bone exactly
  * (as the paper's rigid parts do) and the seam does not tear (as rigid parts do): the band between the cores is
  * solved each frame. The pins do not change with the pose, so the systems are factored once, here; each frame
- * is one `solveArap` (two back-substitutions). ARAP does not guarantee against folds; where a part turns into
- * its neighbour a few band triangles can fold (at most 2 per single bone at ±90° on the shared characters).
+ * is one `solveArap` (two back-substitutions). ARAP does not guarantee against folds: where a limb turned about a
+ * pivot deep in the body presses into it, band triangles fold (over every single-bone turn by ±45° and ±90° of
+ * the shared characters, 1,376 folded triangles against the rigid parts' 5,634; the smooth skin folds none but
+ * carries 19 of the 63 limb ends with its bone, this skin all 63).
  * @param mesh The deformation mesh (`refineMesh` of `cdt`), image pixels.
  * @param cdt The contour CDT the skeleton was built on.
  * @param skeleton The skeleton (joints in image pixels, origin top-left, y down).

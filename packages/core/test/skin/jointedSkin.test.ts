@@ -139,8 +139,8 @@ describe('jointed skin on every shared character', () => {
       lines.push(`${c.name} ${own}/${ownRigid}`);
     }
     console.log(`single bones at ±45° and ±90°: folded triangles, jointed / rigid: ${jointedFolds} / ${rigidFolds} (${lines.join(', ')}); limb ends (hand, foot, head) taking 90 % of a 90° turn of their limb's first bone: jointed ${followed} of ${limbs}, smooth ${smoothFollowed}`);
-    // Measured: 56 of 63 (smooth 19); folds 1,260 against 5,634.
-    expect(followed).toBeGreaterThanOrEqual(Math.floor(0.85 * limbs));
+    // Measured: 63 of 63 (smooth 19); folds 1,376 against 5,634.
+    expect(followed).toBe(limbs);
     expect(jointedFolds).toBeLessThan(rigidFolds / 3);
   });
 
