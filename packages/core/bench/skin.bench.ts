@@ -1,4 +1,6 @@
-// Bench: linear blend skinning at 20k vertices and skinning-weight computation at 5k, on char1.
+// Bench: linear blend skinning at 20k vertices and skinning-weight computation at 5k, on char1; the jointed skin's
+// precomputation (labels, bands, ARAP factorisation) and frame (poseSkeleton + poseJointedSkin) at 2.5k (the editor's
+// mesh), 5k and 20k, with LBS on the same mesh in the same run as the baseline of its frame ratio.
 // Run: npx tsx packages/core/bench/skin.bench.ts  (prints JSON; milliseconds, medians)
 import sharp from 'sharp';
 import { readFileSync } from 'node:fs';
@@ -10,6 +12,8 @@ import { buildBoneHierarchy } from '../src/hierarchy/buildBoneHierarchy.ts';
 import { poseSkeleton } from '../src/hierarchy/poseSkeleton.ts';
 import { computeSkinWeights } from '../src/skin/computeSkinWeights.ts';
 import { skinVertices } from '../src/skin/skinVertices.ts';
+import { precomputeJointedSkin } from '../src/skin/precomputeJointedSkin.ts';
+import { poseJointedSkin } from '../src/skin/poseJointedSkin.ts';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const path = resolve(here, '../../../../shared/data/animated-drawings/characters/char1/texture.png');
@@ -61,10 +65,44 @@ for (let i = 0; i < 600; i++) {
 }
 const warm = frameTimes.slice(100);
 
+/** The jointed skin on a mesh of about `target` vertices: precomputation and frame medians, and LBS's frame on the same mesh. */
+function jointedOn(target: number) {
+  const { mesh } = meshOf(target);
+  const precomputeTimes: number[] = [];
+  let skin = precomputeJointedSkin(mesh, rig.mesh, rig.skeleton, hierarchy);
+  for (let i = 0; i < 5; i++) {
+    const t = performance.now();
+    skin = precomputeJointedSkin(mesh, rig.mesh, rig.skeleton, hierarchy);
+    precomputeTimes.push(performance.now() - t);
+  }
+  const lbs = computeSkinWeights(mesh, rig.mesh, rig.skeleton, hierarchy);
+  const result = new Float64Array(mesh.vertices.length);
+  const jointedTimes: number[] = [];
+  const lbsTimes: number[] = [];
+  for (let i = 0; i < 160; i++) {
+    for (let k = 0; k < angles.length; k++) angles[k] = 0.6 * Math.sin(i * 0.05 + k);
+    let t = performance.now();
+    poseSkeleton(hierarchy, rig.skeleton.joints, { angles }, posed);
+    poseJointedSkin(skin, posed.transforms, result);
+    jointedTimes.push(performance.now() - t);
+    t = performance.now();
+    poseSkeleton(hierarchy, rig.skeleton.joints, { angles }, posed);
+    skinVertices(mesh.vertices, lbs, posed.transforms, result);
+    lbsTimes.push(performance.now() - t);
+  }
+  const frame = median(jointedTimes.slice(40));
+  const baseline = median(lbsTimes.slice(40));
+  let banded = 0;
+  for (const b of skin.bands) banded += b;
+  return { vertices: mesh.vertices.length / 2, banded, precomputeMs: +median(precomputeTimes).toFixed(1), frameMs: +frame.toFixed(3), lbsFrameMs: +baseline.toFixed(4), frameOverLbs: +(frame / baseline).toFixed(1) };
+}
+const jointed = [2500, 5000, 20000].map(jointedOn);
+
 console.log(JSON.stringify({
   character: 'char1',
   bones: angles.length,
   lbsFrame: { vertices: large.mesh.vertices.length / 2, medianMs: +median(warm).toFixed(4), p90Ms: +[...warm].sort((a, b) => a - b)[Math.floor(warm.length * 0.9)].toFixed(4), targetMs: 0.5, includes: 'poseSkeleton + skinVertices' },
   skinWeights: { vertices: small.mesh.vertices.length / 2, medianMs: +median(weightTimes).toFixed(2) },
   refineMesh: { vertices: small.mesh.vertices.length / 2, medianMs: +median(refineTimes).toFixed(2) },
+  jointedSkin: { note: 'precomputeJointedSkin once per rig; a frame is poseSkeleton + poseJointedSkin (one solveArap), against LBS on the same mesh', meshes: jointed },
 }, null, 2));
