@@ -54,6 +54,7 @@ export { turnPickedPart } from './hierarchy/turnPickedPart.ts';
 export { computeSkinWeights, type SkinWeights } from './skin/computeSkinWeights.ts';
 export { precomputeJointedSkin, type JointedSkin } from './skin/precomputeJointedSkin.ts';
 export { poseJointedSkin } from './skin/poseJointedSkin.ts';
+export { sculptJointedRest } from './skin/sculptJointedRest.ts';
 export { findSeamBands, type SeamBandOptions } from './skin/findSeamBands.ts';
 export { labelSkinParts } from './skin/labelSkinParts.ts';
 export { partWeights } from './skin/partWeights.ts';

@@ -26,7 +26,7 @@ export function poseAnimation(puppet: Puppet, animation: Animation, time: number
   const angles = sampled.ikTargets.length > 0 ? solveKeyedIK(puppet.hierarchy, puppet.skeleton.joints, sampled, puppet.limits) : sampled.angles;
   const posed = poseSkeleton(puppet.hierarchy, puppet.skeleton.joints, { angles, root: sampled.root });
   const rest = pins ? sculptKeyedPins(pins, sampled.pins, puppet.weights, posed.transforms) : puppet.mesh.vertices;
-  // A jointed puppet solves its seams; keyed pins sculpt its part weights' rest instead.
-  const vertices = puppet.jointed && !pins ? poseJointedSkin(puppet.jointed, posed.transforms) : skinVertices(rest, puppet.weights, posed.transforms);
+  // A jointed puppet solves its seams and carries the pins' sculpt (made against its part weights) with its parts.
+  const vertices = puppet.jointed ? poseJointedSkin(puppet.jointed, posed.transforms, undefined, pins ? rest : undefined) : skinVertices(rest, puppet.weights, posed.transforms);
   return { vertices, joints: posed.joints, transforms: posed.transforms };
 }

@@ -6,24 +6,43 @@ import type { JointedSkin } from './precomputeJointedSkin.ts';
 /**
  * Poses a jointed skin: each pinned vertex goes where its bone's transform takes its rest position, and the seam
  * bands are solved by ARAP between them (`solveArap`). At rest it returns the rest shape exactly.
+ *
+ * With `sculpted` (a rest shape an ARAP edit or keyed pins sculpted, see `sculptJointedRest`), each vertex also
+ * carries its sculpt, p − rest, turned and scaled by its part's transform: the sculpt moves with the bones and
+ * the seams still bend.
  * @param skin From `precomputeJointedSkin`.
  * @param transforms Per bone, then the root, 6 numbers in canvas `setTransform` layout (from `poseSkeleton`).
  * @param out Optional result of the mesh's vertex length (no allocation of it when given).
+ * @param sculpted Optional sculpted rest `[x0, y0, ...]`, image pixels, same length as the mesh's vertices.
  * @returns Posed vertices `[x0, y0, ...]`, image pixels.
- * @throws HoneError `BAD_ARGUMENT` when `transforms` is too short for the pins' transforms, or `out` has the wrong length.
+ * @throws HoneError `BAD_ARGUMENT` when `transforms` is too short for the skin's transforms, or `out` or `sculpted` has the wrong length.
  * @example const posed = poseJointedSkin(skin, poseSkeleton(h, rig.skeleton.joints, pose).transforms)
  */
-export function poseJointedSkin(skin: JointedSkin, transforms: BoneTransforms, out?: Float64Array): Float64Array {
-  const { pins, pinTransforms } = skin;
+export function poseJointedSkin(skin: JointedSkin, transforms: BoneTransforms, out?: Float64Array, sculpted?: Float64Array): Float64Array {
+  const { pins, pinTransforms, labels } = skin;
   const rest = skin.arap.rest;
+  const root = transforms.length / 6 - 1;
+  for (let i = 0; i < pinTransforms.length; i++) {
+    if (pinTransforms[i] > root) throw new HoneError('BAD_ARGUMENT', `pin ${i} follows transform ${pinTransforms[i]}, only ${root + 1} given`);
+  }
+  if (sculpted && sculpted.length !== rest.length) throw new HoneError('BAD_ARGUMENT', `sculpted rest holds ${sculpted.length / 2} points, the mesh ${rest.length / 2}`);
   const targets = new Float64Array(2 * pins.length);
   for (let i = 0; i < pins.length; i++) {
     const m = 6 * pinTransforms[i];
-    if (m + 6 > transforms.length) throw new HoneError('BAD_ARGUMENT', `pin ${i} follows transform ${pinTransforms[i]}, only ${transforms.length / 6} given`);
     const x = rest[2 * pins[i]];
     const y = rest[2 * pins[i] + 1];
     targets[2 * i] = transforms[m] * x + transforms[m + 2] * y + transforms[m + 4];
     targets[2 * i + 1] = transforms[m + 1] * x + transforms[m + 3] * y + transforms[m + 5];
   }
-  return solveArap(skin.arap, targets, out);
+  const result = solveArap(skin.arap, targets, out);
+  if (!sculpted) return result;
+  for (let v = 0; v < labels.length; v++) {
+    const m = 6 * (labels[v] >= 0 ? labels[v] : root);
+    if (m + 6 > transforms.length) throw new HoneError('BAD_ARGUMENT', `vertex ${v} follows transform ${m / 6}, only ${root + 1} given`);
+    const dx = sculpted[2 * v] - rest[2 * v];
+    const dy = sculpted[2 * v + 1] - rest[2 * v + 1];
+    result[2 * v] += transforms[m] * dx + transforms[m + 2] * dy;
+    result[2 * v + 1] += transforms[m + 1] * dx + transforms[m + 3] * dy;
+  }
+  return result;
 }

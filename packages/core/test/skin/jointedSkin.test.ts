@@ -7,6 +7,7 @@ import { labelBoneRegions } from '../../src/skin/labelBoneRegions.ts';
 import { precomputeJointedSkin, type JointedSkin } from '../../src/skin/precomputeJointedSkin.ts';
 import { poseJointedSkin } from '../../src/skin/poseJointedSkin.ts';
 import { findSeamBands } from '../../src/skin/findSeamBands.ts';
+import { sculptJointedRest } from '../../src/skin/sculptJointedRest.ts';
 import { characterNames, loadCharacter, type Character } from './characters.ts';
 import { follow, limbBones, distanceToContour } from './follow.ts';
 
@@ -156,6 +157,33 @@ describe('jointed skin on every shared character', () => {
           expect(posed[2 * v], `${c.name} bone ${k} vertex ${v}`).toBe(c.mesh.vertices[2 * v]);
           expect(posed[2 * v + 1]).toBe(c.mesh.vertices[2 * v + 1]);
         }
+      }
+    }
+  });
+
+  it('an ARAP edit kept: the sculpted rest maps back onto the edited shape exactly, and a later turn carries a pinned vertex\'s sculpt rigidly with its part', () => {
+    for (const name of ['char2', 'bunny1_stand', 'player_stand']) {
+      const c = characters.get(name)!;
+      const B = c.hierarchy.boneHead.length;
+      const angles = Float64Array.from({ length: B }, (_, k) => 0.3 * Math.sin(k + 1));
+      const t0 = poseSkeleton(c.hierarchy, c.rig.skeleton.joints, { angles }).transforms;
+      const shown = poseJointedSkin(c.jointed, t0);
+      // The user's edit: a smooth bulge added to what was shown.
+      const shape = shown.map((q, i) => q + (i % 2 ? 3 : -2) * Math.sin(shown[i - (i % 2)] / 40));
+      const rest = sculptJointedRest(c.jointed, t0, shape);
+      const again = poseJointedSkin(c.jointed, t0, undefined, rest);
+      for (let i = 0; i < shape.length; i++) expect(Math.abs(again[i] - shape[i]), `${name} ${i}`).toBeLessThan(1e-9);
+      const k = limbBones(c)[0];
+      const later = Float64Array.from(angles);
+      later[k] += 0.5;
+      const t1 = poseSkeleton(c.hierarchy, c.rig.skeleton.joints, { angles: later }).transforms;
+      const posed = poseJointedSkin(c.jointed, t1, undefined, rest);
+      for (let i = 0; i < c.jointed.pins.length; i++) {
+        const v = c.jointed.pins[i];
+        const m = 6 * c.jointed.pinTransforms[i];
+        const [x, y] = [rest[2 * v], rest[2 * v + 1]];
+        expect(Math.abs(posed[2 * v] - (t1[m] * x + t1[m + 2] * y + t1[m + 4]))).toBeLessThan(1e-9);
+        expect(Math.abs(posed[2 * v + 1] - (t1[m + 1] * x + t1[m + 3] * y + t1[m + 5]))).toBeLessThan(1e-9);
       }
     }
   });

@@ -2,6 +2,7 @@ import { poseSkeleton } from '../../../core/src/hierarchy/poseSkeleton.ts';
 import { turnPickedPart } from '../../../core/src/hierarchy/turnPickedPart.ts';
 import { skinVertices } from '../../../core/src/skin/skinVertices.ts';
 import { poseJointedSkin } from '../../../core/src/skin/poseJointedSkin.ts';
+import { sculptJointedRest } from '../../../core/src/skin/sculptJointedRest.ts';
 import type { SkinWeights } from '../../../core/src/skin/computeSkinWeights.ts';
 import type { Deformation } from './deformation.ts';
 import type { PoseEdit, RigData } from './types.ts';
@@ -67,7 +68,8 @@ function applyEdit(rig: RigData, d: Deformation, weights: SkinWeights, pose: Fol
       return { angles: Float64Array.from(edit.angles), root: edit.root ? Float64Array.from(edit.root) : undefined, rest: pose.rest };
     case 'arap': {
       const transforms = poseSkeleton(h, rig.skeleton.joints, pose).transforms;
-      return { angles: pose.angles, root: pose.root, rest: sculptedRest(edit.shape, weights, transforms, pose.rest) };
+      const rest = weights === d.jointed && d.jointedSkin ? sculptJointedRest(d.jointedSkin, transforms, edit.shape) : sculptedRest(edit.shape, weights, transforms, pose.rest);
+      return { angles: pose.angles, root: pose.root, rest };
     }
   }
 }
@@ -75,10 +77,10 @@ function applyEdit(rig: RigData, d: Deformation, weights: SkinWeights, pose: Fol
 /** Posed points of a folded pose; `out` (same sizes) is filled in place when given. */
 export function posePoints(rig: RigData, d: Deformation, weights: SkinWeights, pose: FoldedPose, out?: PosedPoints): PosedPoints {
   const posed = poseSkeleton(d.hierarchy, rig.skeleton.joints, pose, out && { joints: out.joints, transforms: scratchTransforms(d) });
-  // The jointed mode solves its seams (ARAP between the parts' pinned cores); once an ARAP edit has sculpted the
-  // rest, its weights carry the sculpted shape instead (each vertex with its part).
-  const jointed = weights === d.jointed && d.jointedSkin && pose.rest === d.mesh.vertices;
-  const deformed = jointed ? poseJointedSkin(d.jointedSkin!, posed.transforms, out?.deformed) : skinVertices(pose.rest, weights, posed.transforms, out?.deformed);
+  // The jointed mode solves its seams (ARAP between the parts' pinned cores), carrying an ARAP edit's sculpt with the parts.
+  const jointed = weights === d.jointed ? d.jointedSkin : null;
+  const sculpted = pose.rest === d.mesh.vertices ? undefined : pose.rest;
+  const deformed = jointed ? poseJointedSkin(jointed, posed.transforms, out?.deformed, sculpted) : skinVertices(pose.rest, weights, posed.transforms, out?.deformed);
   return { vertices: deformed.subarray(0, 2 * d.cdtVertexCount), joints: posed.joints, deformed };
 }
 
