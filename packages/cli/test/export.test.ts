@@ -22,6 +22,19 @@ describe('hone export', () => {
     expect(meta).toMatchObject({ format: 'gif', pages: 12, width: 64, pageHeight: 80 });
   });
 
+  it('--deformation jointed: writes a GIF; refused for glTF (a skin holds weights, not seams), nothing written', async () => {
+    const gif = join(folder, 'jointed.gif');
+    const result = await hone('export', sprite, '--format', 'gif', '--motion', 'walk', '--size', '64x80', '--fps', '12', '--deformation', 'jointed', '-o', gif);
+    expect(result.code, result.stderr).toBe(0);
+    expect(result.stderr).toBe('');
+    expect((await sharp(gif, { animated: true }).metadata()).pages).toBe(12);
+    const glb = join(folder, 'jointed.glb');
+    const refused = await hone('export', sprite, '--format', 'gltf', '--deformation', 'jointed', '-o', glb);
+    expect(refused.code).toBe(1);
+    expect(refused.stderr).toMatch(/^hone export: .*glTF skin.*\n$/);
+    expect(existsSync(glb)).toBe(false);
+  });
+
   it('writes a sprite sheet and its atlas beside it, and a numbered PNG sequence', async () => {
     const sheet = join(folder, 'sheet.png');
     expect((await hone('export', sprite, '--format', 'spritesheet', '--motion', 'jump', '--fps', '5', '--size', '40x50', '-o', sheet)).code).toBe(0);

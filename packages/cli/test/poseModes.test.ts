@@ -59,6 +59,30 @@ describe('hone pose modes and --mesh-out', () => {
     expect(Math.hypot(mesh.deformed[i][0] - mesh.rest[i][0], mesh.deformed[i][1] - mesh.rest[i][1])).toBeLessThan(0.5);
   });
 
+  it('jointed FK: the refined mesh’s left hand lands where the rigid turn takes it, the right hand stays, no seam tears', async () => {
+    const rigidOut = join(folder, 'rigid-j.mesh.json');
+    const jointedOut = join(folder, 'jointed.mesh.json');
+    expect(await hone('pose', figurePath, '--at', '80,185', '--rotate', '-30', '-o', join(folder, 'rigid-j.png'), '--mesh-out', rigidOut)).toMatchObject({ code: 0 });
+    expect(await hone('pose', figurePath, '--at', '80,185', '--rotate', '-30', '--jointed', '-o', join(folder, 'jointed.png'), '--mesh-out', jointedOut)).toMatchObject({ code: 0, stderr: '' });
+    const [rigid, jointed] = [readMesh(rigidOut), readMesh(jointedOut)];
+    const nearest = (m: MeshJson, x: number, y: number) => m.rest.reduce((b, p, i) => (Math.hypot(p[0] - x, p[1] - y) < Math.hypot(m.rest[b][0] - x, m.rest[b][1] - y) ? i : b), 0);
+    // The left hand's tip, a contour vertex of both meshes (the refined mesh starts with the CDT's vertices).
+    const tip = rigid.rest.reduce((b, p, i) => (p[0] < rigid.rest[b][0] ? i : b), 0);
+    const j = nearest(jointed, rigid.rest[tip][0], rigid.rest[tip][1]);
+    expect(Math.hypot(jointed.rest[j][0] - rigid.rest[tip][0], jointed.rest[j][1] - rigid.rest[tip][1])).toBeLessThan(1e-9);
+    expect(Math.hypot(rigid.deformed[tip][0] - rigid.rest[tip][0], rigid.deformed[tip][1] - rigid.rest[tip][1])).toBeGreaterThan(20);
+    expect(Math.hypot(jointed.deformed[j][0] - rigid.deformed[tip][0], jointed.deformed[j][1] - rigid.deformed[tip][1])).toBeLessThan(0.5);
+    const right = nearest(jointed, 330, 186);
+    expect(Math.hypot(jointed.deformed[right][0] - jointed.rest[right][0], jointed.deformed[right][1] - jointed.rest[right][1])).toBe(0);
+    // The jointed mesh's edges stretch less than the rigid CDT's hinge.
+    const stretch = (m: MeshJson) => Math.max(...m.triangles.flatMap((t) => [0, 1, 2].map((k) => {
+      const [a, b] = [t[k], t[(k + 1) % 3]];
+      return Math.hypot(m.deformed[a][0] - m.deformed[b][0], m.deformed[a][1] - m.deformed[b][1]) / Math.hypot(m.rest[a][0] - m.rest[b][0], m.rest[a][1] - m.rest[b][1]);
+    })));
+    console.log(`jointed FK −30°: largest edge stretch ${stretch(jointed).toFixed(2)} (rigid CDT ${stretch(rigid).toFixed(2)})`);
+    expect(stretch(jointed)).toBeLessThan(stretch(rigid));
+  });
+
   it('--ik drags the left hand towards a target and --drag moves a point under ARAP', async () => {
     const ikOut = join(folder, 'ik.mesh.json');
     expect((await hone('pose', figurePath, '--ik', '62,190:90,120', '-o', join(folder, 'ik.png'), '--mesh-out', ikOut)).code).toBe(0);

@@ -59,6 +59,8 @@ export async function runExport(args: string[], out: Output): Promise<void> {
   if (motion !== undefined && !motionNames.includes(motion)) throw new CliError('', `--motion must be one of ${motionNames.join(', ')}`);
   const deformation = values.deformation ?? 'auto';
   if (!['auto', 'smooth', 'rigid', 'jointed'].includes(deformation)) throw new CliError('', '--deformation must be auto, smooth, rigid or jointed');
+  // A glTF skin holds blend weights, which the jointed seams (solved each frame) are not.
+  if (format === 'gltf' && deformation === 'jointed') throw new CliError('', '--deformation jointed cannot be stored in a glTF skin (its seams are solved each frame): use auto, smooth or rigid');
   const path = positionals[0];
   const input = await loadInput(path, values);
   const { rig, picture } = input;

@@ -34,10 +34,13 @@ self.onmessage = async (event: MessageEvent<ExportRequest>) => {
 async function runExport(req: ExportRequest): Promise<{ files: ExportFile[]; note?: string }> {
   post({ type: 'progress', done: 0, total: 1, stage: 'Building the puppet' });
   const { rig, picture, mask, animation, radius } = fullSizeRig(req);
-  const asked = req.deformation === 'rigid' || req.deformation === 'jointed' ? req.deformation : undefined;
+  // A glTF skin holds blend weights, not the jointed seams (solved each frame): it gets smooth or rigid, as chosen.
+  const jointedGltf = req.format === 'gltf' && req.deformation === 'jointed';
+  const asked = req.deformation === 'rigid' || (req.deformation === 'jointed' && !jointedGltf) ? req.deformation : undefined;
   const chosen = chooseDeformation(rig, animation, { ...(req.root !== undefined ? { root: req.root } : {}), ...(req.limits ? { limits: req.limits } : {}), ...(asked ? { deformation: asked } : {}) });
   // Rigid parts asked for are what the preview showed: nothing to explain.
-  const note = req.deformation === 'rigid' ? undefined : chosen.reason;
+  const reason = chosen.reason ?? (jointedGltf ? 'smooth skinning used' : undefined);
+  const note = req.deformation === 'rigid' ? undefined : jointedGltf ? `a glTF skin cannot hold the jointed seams: ${reason}` : reason;
   const texture = cutoutTexture(picture, mask, radius);
   if (req.format === 'gltf') {
     const glb = await encodeGlb(chosen.puppet, animation, encodePng(texture), { width: picture.width, height: picture.height });
