@@ -1,4 +1,4 @@
-// Bench: script time per frame while dragging (FK with smooth skinning, IK, ARAP), in Chromium, on a 2048×2048 picture.
+// Bench: script time per frame while dragging (FK with the jointed default and with smooth skinning, IK, ARAP), in Chromium, on a 2048×2048 picture.
 // Run: npx tsx packages/web/e2e/bench-drag.ts   (prints JSON; target ≤ 4 ms per frame)
 import sharp from 'sharp';
 import { writeFileSync } from 'node:fs';
@@ -15,6 +15,7 @@ type Hone = {
   pick(x: number, y: number): { pivotJoint: number } | null;
   toClient(x: number, y: number): { x: number; y: number };
   frameTimes(): number[]; resetFrameTimes(): void; setLayer(name: string, on: boolean): void;
+  setDeformMode(mode: 'jointed' | 'smooth' | 'rigid'): void;
 };
 declare const window: Window & { __hone: Hone };
 
@@ -38,10 +39,14 @@ try {
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Performance.enable');
   const results: Record<string, unknown>[] = [];
-  for (const layers of [['contour', 'skeleton'], ['contour', 'triangles', 'axis', 'skeleton']]) {
-    await page.evaluate((on) => ['contour', 'triangles', 'axis', 'skeleton'].forEach((l) => window.__hone.setLayer(l, on.includes(l))), layers);
-    results.push({ mode: 'fk-smooth', layers, ...(await drag(page, cdp)) });
+  for (const mode of ['jointed', 'smooth'] as const) {
+    await page.evaluate((m) => window.__hone.setDeformMode(m), mode);
+    for (const layers of [['contour', 'skeleton'], ['contour', 'triangles', 'axis', 'skeleton']]) {
+      await page.evaluate((on) => ['contour', 'triangles', 'axis', 'skeleton'].forEach((l) => window.__hone.setLayer(l, on.includes(l))), layers);
+      results.push({ mode: `fk-${mode}`, layers, ...(await drag(page, cdp)) });
+    }
   }
+  await page.evaluate(() => window.__hone.setDeformMode('jointed'));
   await page.evaluate(() => ['contour', 'triangles', 'axis', 'skeleton'].forEach((l) => window.__hone.setLayer(l, ['contour', 'skeleton'].includes(l))));
   results.push({ mode: 'ik', layers: ['contour', 'skeleton'], ...(await dragIK(page, cdp)) });
   results.push({ mode: 'arap', layers: ['contour', 'skeleton'], ...(await dragArap(page, cdp)) });

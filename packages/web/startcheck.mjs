@@ -1,0 +1,14 @@
+import { chromium } from 'playwright-core';
+import { execSync } from 'node:child_process';
+const browser = await chromium.launch({ executablePath: execSync('which chromium').toString().trim(), args: ['--headless', '--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'] });
+const page = await browser.newPage({ viewport: { width: 1280, height: 860 } });
+const errors = [];
+page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+page.on('pageerror', (e) => errors.push(String(e)));
+await page.goto(`http://localhost:${process.env.PORT}/`);
+await page.waitForFunction(() => /\d+ joints, \d+ bones/.test(document.body.innerText), null, { timeout: 60000 });
+const status = await page.evaluate(() => document.body.innerText.match(/sample.*triangles/)?.[0]);
+const mode = await page.evaluate(() => document.querySelector('#deform')?.value);
+await page.screenshot({ path: '/tmp/start.png' });
+console.log(JSON.stringify({ status, mode, errors }));
+await browser.close();
