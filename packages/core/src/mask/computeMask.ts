@@ -158,16 +158,19 @@ const PHOTO_PAIRS = 16384;
 /**
  * True when the piece's pixels look photographed: under `PHOTO_SAME_COLOUR` of its horizontally neighbouring pixel
  * pairs share one exact colour. A digital sprite is flat colour, a photo's grain makes neighbours differ. About
- * 128 rows spread over the picture, and at most `PHOTO_PAIRS` pairs, are enough.
+ * 128 rows spread over the picture (those crossing the piece's box), and at most `PHOTO_PAIRS` pairs, are enough.
  */
-function looksPhotographed(picture: Picture, piece: Uint8Array): boolean {
+function looksPhotographed(picture: Picture, piece: { readonly mask: Uint8Array; readonly box: readonly [number, number, number, number] }): boolean {
   const { width, height, data } = picture;
+  const { mask } = piece;
+  // Only the piece's box holds its pixels: the same rows and pairs as a scan of the whole picture.
+  const [x0, y0, x1, y1] = piece.box;
   let pairs = 0;
   let same = 0;
   const step = Math.max(1, Math.floor(height / 128));
-  for (let y = 0; y < height && pairs < PHOTO_PAIRS; y += step) {
-    for (let x = 0, i = y * width; x + 1 < width; x++, i++) {
-      if (!piece[i] || !piece[i + 1]) continue;
+  for (let y = Math.ceil(y0 / step) * step; y < y1 && pairs < PHOTO_PAIRS; y += step) {
+    for (let x = x0, i = y * width + x0; x + 1 < x1; x++, i++) {
+      if (!mask[i] || !mask[i + 1]) continue;
       pairs++;
       if (data[4 * i] === data[4 * i + 4] && data[4 * i + 1] === data[4 * i + 5] && data[4 * i + 2] === data[4 * i + 6]) same++;
     }
@@ -188,7 +191,7 @@ function fromAlpha(picture: Picture, options: MaskOptions): MaskResult {
   // A photo of a page whose corners are transparent (turned to straighten it, then saved): the opaque part is the
   // page, not the character (`findPaper`). The drawing on it is found by the ink method, on the page alone. First
   // a cheap look: boxy (`isBoxy`) and photographed (`looksPhotographed`).
-  if (options.method !== 'alpha' && isBoxy(kept, width, height) && looksPhotographed(picture, fg)) {
+  if (options.method !== 'alpha' && isBoxy(kept, width, height) && looksPhotographed(picture, kept)) {
     const found = foundPaper(picture);
     if (found) return finish(picture, ink(picture, options, found), 'ink', options);
   }
@@ -227,7 +230,7 @@ function sheetOf(picture: Picture, piece: LargestPiece): FoundPaper | null {
   const { width, height } = picture;
   // Or a photo in a flat digital margin of about its paper's colour (a canvas widened with a picked colour): what
   // stands out is the unevenly lit part of the paper, not boxy, but photographed.
-  if (!isBoxy(piece, width, height) && !(piece.area >= 0.05 * width * height && looksPhotographed(picture, piece.mask))) return null;
+  if (!isBoxy(piece, width, height) && !(piece.area >= 0.05 * width * height && looksPhotographed(picture, piece))) return null;
   return foundPaper(picture);
 }
 

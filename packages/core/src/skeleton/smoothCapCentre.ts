@@ -13,6 +13,8 @@ const softness = 0.03;
 const reach = 1;
 /** Grid spacing, in the winner's clearances r. */
 const spacing = 0.1;
+/** Scores this many `softness`·r below the winner's weigh under e^−30 ≈ 1e−13 of it: their exact clearance is not needed. */
+const NEGLIGIBLE = 30;
 
 /** What `smoothCapCentre` needs of `placeEndJoint`'s search: the score and where it may look. */
 export interface CapSearch {
@@ -91,7 +93,10 @@ export function smoothCapCentre(mesh: TriMesh, segments: Float64Array, x: number
         if (!triangleContains(vertices, triangles, t, gx, gy)) continue;
         seen[cell] = 1;
         if (!allowed(gx, gy)) continue;
-        const score = gx * dx + gy * dy + sizeWeight * clearance(near, gx, gy, step * Math.sqrt(i * i + j * j));
+        const along = gx * dx + gy * dy;
+        // Below this clearance the point's weight is under e^−30 of the winner's: its scan may stop there.
+        const floor = (best - NEGLIGIBLE * tau - along) / sizeWeight;
+        const score = along + sizeWeight * clearance(near, gx, gy, step * Math.sqrt(i * i + j * j), floor);
         const weight = Math.exp((score - best) / tau);
         weights += weight;
         sumX += weight * gx;
@@ -128,9 +133,10 @@ function segmentsNear(segments: Float64Array, x: number, y: number): { segments:
 /**
  * Distance from (x, y) to the nearest of the sorted segments, pixels (Infinity for none), `offset` being the
  * distance from (x, y) to the point they are sorted from: a segment d from there is at least d − offset from
- * (x, y), so the scan stops once that reaches the nearest found.
+ * (x, y), so the scan stops once that reaches the nearest found, or once the nearest found is under `floor`
+ * (the caller has no use for the exact value then).
  */
-function clearance(near: { segments: Float64Array; distances: Float64Array }, x: number, y: number, offset: number): number {
+function clearance(near: { segments: Float64Array; distances: Float64Array }, x: number, y: number, offset: number, floor: number): number {
   const { segments: s, distances } = near;
   let nearest = Infinity;
   let nearest2 = Infinity;
@@ -148,6 +154,7 @@ function clearance(near: { segments: Float64Array; distances: Float64Array }, x:
     if (d2 < nearest2) {
       nearest2 = d2;
       nearest = Math.sqrt(d2);
+      if (nearest < floor) break;
     }
   }
   return nearest;
