@@ -62,23 +62,34 @@ export async function runExport(args: string[], out: Output): Promise<void> {
   // A glTF skin holds blend weights, which the jointed seams (solved each frame) are not.
   if (format === 'gltf' && deformation === 'jointed') throw new CliError('', '--deformation jointed cannot be stored in a glTF skin (its seams are solved each frame): use auto, smooth or rigid');
   const path = positionals[0];
-  const input = await loadInput(path, values);
-  const { rig, picture } = input;
-  const animation = await aboutFile(path, () => pickAnimation(rig, input.animation, motion, values, out));
-  const chosen = chooseDeformation(rig, animation, { ...input.puppet, ...(deformation === 'auto' ? {} : { deformation: deformation as 'smooth' | 'rigid' | 'jointed' }) });
-  if (chosen.reason && deformation === 'auto') out.stderr(`hone export: note: ${chosen.reason}\n`);
-  const texture = cutoutTexture(picture, rig.mask!);
-  if (format === 'gltf') {
-    const glb = await encodeGlb(chosen.puppet, animation, encodePng(texture), { width: picture.width, height: picture.height });
-    await writeFileAtomic(values.output, glb);
-    return;
+  // Ctrl+C from here on: posing every frame (`chooseDeformation`) runs without yielding, so a press during it is
+  // seen once it ends, and the export stops before rendering.
+  let cancelled = false;
+  const onSigint = () => void (cancelled = true);
+  process.on('SIGINT', onSigint);
+  try {
+    const input = await loadInput(path, values);
+    const { rig, picture } = input;
+    const animation = await aboutFile(path, () => pickAnimation(rig, input.animation, motion, values, out));
+    const chosen = chooseDeformation(rig, animation, { ...input.puppet, ...(deformation === 'auto' ? {} : { deformation: deformation as 'smooth' | 'rigid' | 'jointed' }) }, format === 'gltf' ? 'rigid' : 'jointed');
+    await new Promise((resolve) => setImmediate(resolve));
+    if (cancelled) return await stopCancelled(out, onSigint);
+    if (chosen.reason && deformation === 'auto') out.stderr(`hone export: note: ${chosen.reason}\n`);
+    const texture = cutoutTexture(picture, rig.mask!);
+    if (format === 'gltf') {
+      const glb = await encodeGlb(chosen.puppet, animation, encodePng(texture), { width: picture.width, height: picture.height });
+      await writeFileAtomic(values.output, glb);
+      return;
+    }
+    const layout = await aboutFile(values.size ?? '--size', () => fitLayout(chosen.frames.bounds, parseSize(values.size)));
+    const background = parseBackground(values.background, format);
+    const frames = await renderAll(chosen.frames.vertices.length, out, () => cancelled, onSigint, (i) =>
+      renderFrame(texture, chosen.puppet.mesh.vertices, chosen.frames.vertices[i], chosen.puppet.mesh.triangles, layout, { background }, chosen.frames.references[i]),
+    );
+    await writeFrames(format, values.output, frames, animation);
+  } finally {
+    process.off('SIGINT', onSigint);
   }
-  const layout = await aboutFile(values.size ?? '--size', () => fitLayout(chosen.frames.bounds, parseSize(values.size)));
-  const background = parseBackground(values.background, format);
-  const frames = await renderAll(chosen.frames.vertices.length, out, (i) =>
-    renderFrame(texture, chosen.puppet.mesh.vertices, chosen.frames.vertices[i], chosen.puppet.mesh.triangles, layout, { background }, chosen.frames.references[i]),
-  );
-  await writeFrames(format, values.output, frames, animation);
 }
 
 interface LoadedInput {
@@ -153,33 +164,35 @@ function parseBackground(text: string | undefined, format: Format): Background {
 }
 
 /**
- * Renders `count` frames, yielding to the event loop between frames so Ctrl+C is seen. On SIGINT: stops,
- * writes nothing, and re-raises SIGINT with the default handler so the process ends as interrupted
- * (exit status 130 in a shell), the convention for a tool that cleaned up after Ctrl+C.
+ * Renders `count` frames, yielding to the event loop between frames so Ctrl+C is seen (`cancelled`, set by the
+ * caller's SIGINT handler `onSigint`). On SIGINT: stops and writes nothing (`stopCancelled`).
  */
-async function renderAll(count: number, out: Output, render: (i: number) => Picture): Promise<Picture[]> {
-  let cancelled = false;
-  const onSigint = () => void (cancelled = true);
-  process.on('SIGINT', onSigint);
+async function renderAll(count: number, out: Output, cancelled: () => boolean, onSigint: () => void, render: (i: number) => Picture): Promise<Picture[]> {
   const bar = process.stderr.isTTY ? (done: number) => out.stderr(progressLine(done, count)) : () => {};
   const frames: Picture[] = [];
   try {
-    for (let i = 0; i < count && !cancelled; i++) {
+    for (let i = 0; i < count && !cancelled(); i++) {
       frames.push(render(i));
       bar(i + 1);
       await new Promise((resolve) => setImmediate(resolve));
     }
   } finally {
-    process.off('SIGINT', onSigint);
     if (process.stderr.isTTY) out.stderr('\r\x1b[K');
   }
-  if (cancelled) {
-    out.stderr('hone export: cancelled, nothing written\n');
-    process.kill(process.pid, 'SIGINT');
-    await new Promise((resolve) => setTimeout(resolve, 2000));
-    throw new CliError('', 'cancelled', 'CANCELLED');
-  }
+  if (cancelled()) return stopCancelled(out, onSigint);
   return frames;
+}
+
+/**
+ * After Ctrl+C: says nothing was written, removes `onSigint` and re-raises SIGINT with the default handler so the process ends as
+ * interrupted (exit status 130 in a shell), the convention for a tool that cleaned up after Ctrl+C.
+ */
+async function stopCancelled(out: Output, onSigint: () => void): Promise<never> {
+  out.stderr('hone export: cancelled, nothing written\n');
+  process.off('SIGINT', onSigint);
+  process.kill(process.pid, 'SIGINT');
+  await new Promise((resolve) => setTimeout(resolve, 2000));
+  throw new CliError('', 'cancelled', 'CANCELLED');
 }
 
 function progressLine(done: number, total: number): string {
