@@ -16,8 +16,9 @@ export interface Puppet {
   /** 4 (transform, weight) slots per mesh vertex; transform id `boneCount` is the root's (see `poseSkeleton`). */
   readonly weights: SkinWeights;
   /**
-   * `smooth`: refined mesh with smooth weights (`refineMesh` + `computeSkinWeights`); `rigid`: the contour
-   * CDT, each vertex wholly on the bone whose pick region holds it (the paper's FK, a hinge stretches).
+   * `smooth`: refined mesh with smooth weights (`refineMesh` + `computeSkinWeights`); `jointed`: refined mesh
+   * posed by its jointed skin (see `jointed`); `rigid`: the contour CDT, each vertex wholly on the bone whose pick
+   * region holds it (the paper's FK, a hinge stretches).
    */
   readonly deformation: 'smooth' | 'rigid' | 'jointed';
   /**

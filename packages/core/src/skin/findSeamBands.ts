@@ -22,7 +22,7 @@ export interface SeamBandOptions {
  * The seam bands of a labelled deformation mesh: the vertices near a border between two parts, which a jointed
  * skin leaves free to bend (`precomputeJointedSkin`), the others moving rigidly with their part's bone.
  *
- * Each bone's hinge seam (the mesh edges between its subtree's parts and its parent's part) gets a reach on both
+ * Each bone's hinge seam (the mesh edges between its part and an ancestor's: where the limb leaves its parent) gets a reach on both
  * sides: `reach` times the limb's half-width at the seam (half the seam's length), at least `minReach` mesh
  * spacings. A vertex is in a band when its distance along mesh edges (Dijkstra, pixels) to the nearest seam
  * vertex is under that seam's reach, and under `depthShare` (`endDepthShare` at a limb's end) of its own part's
@@ -49,8 +49,6 @@ export function findSeamBands(mesh: TriMesh, labels: Int32Array, hierarchy: Bone
   const vertexCount = labels.length;
   const boneCount = hierarchy.boneHead.length;
   const { starts, others } = vertexAdjacency(triangles, vertexCount);
-  const depth = new Int32Array(boneCount);
-  for (const k of hierarchy.order) depth[k] = hierarchy.boneParent[k] >= 0 ? depth[hierarchy.boneParent[k]] + 1 : 1;
   // The hinge seam's bone of two touching labels: the deeper one when one holds the other, else -2 (a contact).
   const hingeOf = (a: number, b: number): number => {
     if (ancestorOf(hierarchy, a, b)) return b;
