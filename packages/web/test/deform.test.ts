@@ -171,3 +171,40 @@ describe('the jointed skin, the editor default (the cross)', () => {
     expect(stretch('rigid')).toBeGreaterThan(3);
   });
 });
+
+describe('ARAP edits under the jointed default (the cross)', () => {
+  it('the edited shape is shown as dragged (pins exact, the handle on the pointer), a later FK turn carries it, undo restores rest', async () => {
+    const ed = new Editor(strokePipeline());
+    await ed.openStroke(crossStroke());
+    await flush();
+    expect(ed.deformMode).toBe('jointed');
+    ed.setTool('arap');
+    const v0 = ed.shown()!.deformed.slice();
+    for (const p of [{ x: 160, y: 300 }, { x: 300, y: 160 }]) {
+      ed.pointerDown(p);
+      ed.pointerUp(p);
+    }
+    const pins = Array.from(ed.current.pins!);
+    const from = { x: 440, y: 300 };
+    drag(ed, from, { x: 430, y: 360 });
+    const edit = ed.current.pose[ed.current.pose.length - 1] as ArapCommand;
+    expect(edit.type).toBe('arap');
+    const v1 = ed.posed()!.deformed;
+    // The jointed pose of the sculpted rest is the edit's shape (sculptJointedRest), to rounding.
+    for (let i = 0; i < v1.length; i++) expect(Math.abs(v1[i] - edit.shape[i])).toBeLessThan(1e-6);
+    for (const p of pins) expect(Math.hypot(v1[2 * p] - v0[2 * p], v1[2 * p + 1] - v0[2 * p + 1])).toBeLessThan(1e-6);
+    let handle = 0;
+    for (let i = 0; i < v0.length / 2; i++) if (Math.hypot(v0[2 * i] - from.x, v0[2 * i + 1] - from.y) < Math.hypot(v0[2 * handle] - from.x, v0[2 * handle + 1] - from.y)) handle = i;
+    expect(v1[2 * handle + 1] - v0[2 * handle + 1]).toBeCloseTo(60, 6);
+    ed.setTool('pose');
+    const beforeTurn = v1.slice();
+    const grab = { x: v1[2 * handle] - 30, y: v1[2 * handle + 1] - 10 };
+    expect(ed.pickAt(grab)).not.toBeNull();
+    drag(ed, grab, { x: grab.x + 20, y: grab.y - 60 });
+    expect(ed.current.pose).toHaveLength(2);
+    expect(Math.hypot(ed.posed()!.deformed[2 * handle] - beforeTurn[2 * handle], ed.posed()!.deformed[2 * handle + 1] - beforeTurn[2 * handle + 1])).toBeGreaterThan(5);
+    ed.undo();
+    ed.undo();
+    expect(Array.from(ed.posed()!.deformed)).toEqual(Array.from(v0));
+  });
+});
