@@ -228,10 +228,10 @@ describe('animation in the editor', () => {
     // The preview shows the jointed skin (the default), and so does the export: nothing to explain.
     expect(await hone('notice')).toMatch(/^exported 1 file\(s\) in [\d.]+ s$/);
 
-    // Smooth in the preview: the export tries smooth skinning, and on char1 falls back to the jointed skin, saying why.
+    // Smooth in the preview: the export tries smooth skinning, and on char1 falls back to rigid parts, saying why.
     await page.evaluate(() => window.__hone.setDeformMode('smooth'));
     await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.click('#export-go')]);
-    expect(await hone('notice')).toMatch(/^exported 1 file\(s\) in [\d.]+ s \(smooth skinning (lags a limb end \d+ px behind its bone|folds \d+ triangles).*the jointed skin used\)$/);
+    expect(await hone('notice')).toMatch(/^exported 1 file\(s\) in [\d.]+ s \(smooth skinning (lags a limb end \d+ px behind its bone|folds \d+ triangles).*rigid parts used\)$/);
     await page.evaluate(() => window.__hone.setDeformMode('rigid'));
 
     // A big PNG sequence, cancelled while it renders: it stops, nothing is offered, the page stays live.

@@ -71,7 +71,7 @@ export async function runExport(args: string[], out: Output): Promise<void> {
     const input = await loadInput(path, values);
     const { rig, picture } = input;
     const animation = await aboutFile(path, () => pickAnimation(rig, input.animation, motion, values, out));
-    const chosen = chooseDeformation(rig, animation, { ...input.puppet, ...(deformation === 'auto' ? {} : { deformation: deformation as 'smooth' | 'rigid' | 'jointed' }) }, format === 'gltf' ? 'rigid' : 'jointed');
+    const chosen = chooseDeformation(rig, animation, { ...input.puppet, ...(deformation === 'auto' ? {} : { deformation: deformation as 'smooth' | 'rigid' | 'jointed' }) });
     await new Promise((resolve) => setImmediate(resolve));
     if (cancelled) return await stopCancelled(out, onSigint);
     if (chosen.reason && deformation === 'auto') out.stderr(`hone export: note: ${chosen.reason}\n`);

@@ -40,13 +40,12 @@ export interface ChosenDeformation {
 }
 
 /**
- * Poses an animation with smooth skinning when it stays clean and follows the bones, else with the jointed skin
- * (`precomputeJointedSkin`: parts follow their bones exactly, the seams bend), or the paper's rigid parts for a
- * format that must hold blend weights (glTF).
+ * Poses an animation with smooth skinning when it stays clean and follows the bones, else with the paper's
+ * rigid parts.
  *
  * Smooth skinning blends turns by angle about the joints and is checked to fold no triangle with every bone
  * turned within ±90°, alone or all at once (`computeSkinWeights`); past that (a forearm raised far to wave)
- * its linear triangles can still fold. Where its
+ * its linear triangles can still fold, while rigid parts never fold (their hinge stretches instead). Where its
  * blend bands are long (a pivot deep in the body) a limb takes only part of its bone's turn and the motion
  * all but vanishes (a wave that does not lift the hand). So the smooth puppet is tried first and kept only
  * when no triangle of any frame folds or shrinks below a fifth of its area (`foldedTriangles`) and no limb end
@@ -56,12 +55,10 @@ export interface ChosenDeformation {
  * @param animation Over the skeleton's bones (as `createMotion` makes it from `buildBoneHierarchy(rig.skeleton)`).
  * @param options `deformation: 'rigid'` skips the smooth try; `'smooth'` keeps smooth whatever folds; `'jointed'` poses the
  *   jointed skin (`precomputeJointedSkin`) with no try.
- * @param fallback What replaces smooth skinning that folds or lags: `'jointed'` (default; a fold of its seams is left
- *   out of the frames, as the editor culls it) or `'rigid'` (for glTF, whose skin holds weights, not seams).
- * @returns The puppet, its posed frames and, when not smooth, why.
+ * @returns The puppet, its posed frames and, when rigid, why.
  * @example const { puppet, frames, reason } = chooseDeformation(rig, motion.animation)
  */
-export function chooseDeformation(rig: { readonly mesh: TriMesh; readonly skeleton: Skeleton }, animation: Animation, options: PuppetOptions = {}, fallback: 'jointed' | 'rigid' = 'jointed'): ChosenDeformation {
+export function chooseDeformation(rig: { readonly mesh: TriMesh; readonly skeleton: Skeleton }, animation: Animation, options: PuppetOptions = {}): ChosenDeformation {
   if (options.deformation === 'jointed') {
     // Asked for: parts follow their bones by construction (no lag); a fold is left out as the editor does.
     const jointed = buildPuppet(rig, options);
@@ -78,12 +75,11 @@ export function chooseDeformation(rig: { readonly mesh: TriMesh; readonly skelet
       const [minX, minY, maxX, maxY] = pointsBounds(rig.mesh.vertices);
       const tolerance = maxLagFraction * Math.max(maxX - minX, maxY - minY);
       if (folds === 0 && lag <= tolerance) return { puppet: smooth, frames, smoothFolds: folds };
-      const other = buildPuppet(rig, { ...options, deformation: fallback });
-      const used = other.deformation === 'jointed' ? 'the jointed skin used' : 'rigid parts used';
+      const rigid = buildPuppet(rig, { ...options, deformation: 'rigid' });
       const reason = folds > 0
-        ? `smooth skinning folds ${folds} triangles over the frames: ${used}`
-        : `smooth skinning lags a limb end ${lag.toFixed(0)} px behind its bone (over ${tolerance.toFixed(0)} px): ${used}`;
-      return { puppet: other, frames: posedFrames(other, animation), smoothFolds: folds, reason };
+        ? `smooth skinning folds ${folds} triangles over the frames: rigid parts used`
+        : `smooth skinning lags a limb end ${lag.toFixed(0)} px behind its bone (over ${tolerance.toFixed(0)} px): rigid parts used`;
+      return { puppet: rigid, frames: posedFrames(rigid, animation), smoothFolds: folds, reason };
     }
     return { puppet: smooth, frames, smoothFolds: 0, reason: 'the deformation mesh could not be built: rigid parts used' };
   }

@@ -30,16 +30,11 @@ describe('skinLag', () => {
 });
 
 describe('chooseDeformation', () => {
-  it('falls back to the jointed skin (rigid parts for glTF), saying why, when smooth lags; keeps smooth when asked; rigid when asked', () => {
+  it('falls back to rigid, saying why, when smooth lags; keeps smooth when asked; rigid when asked', () => {
     const wave = createMotion('wave', rig.skeleton, buildBoneHierarchy(rig.skeleton)).animation;
     const auto = chooseDeformation(rig, wave);
-    expect(auto.puppet.deformation).toBe('jointed');
-    expect(auto.reason).toMatch(/^smooth skinning (lags a limb end \d+ px behind its bone|folds \d+ triangles).*: the jointed skin used$/);
-    // The jointed skin does not lag: the wave lifts the hand.
-    expect(skinLag(auto.puppet, wave)).toBeLessThan(0.03 * 602);
-    const forGltf = chooseDeformation(rig, wave, {}, 'rigid');
-    expect(forGltf.puppet.deformation).toBe('rigid');
-    expect(forGltf.reason).toMatch(/: rigid parts used$/);
+    expect(auto.puppet.deformation).toBe('rigid');
+    expect(auto.reason).toMatch(/^smooth skinning (lags a limb end \d+ px behind its bone|folds \d+ triangles)/);
     const smooth = chooseDeformation(rig, wave, { deformation: 'smooth' });
     expect([smooth.puppet.deformation, smooth.reason]).toEqual(['smooth', undefined]);
     expect(chooseDeformation(rig, wave, { deformation: 'rigid' }).reason).toBe('rigid deformation asked for');
@@ -57,7 +52,7 @@ describe('chooseDeformation', () => {
     const chosen = chooseDeformation(sprite, walk);
     expect([chosen.puppet.deformation, chosen.reason]).toEqual(['smooth', undefined]);
     const coarse = chooseDeformation(sprite, walk, { density: 1 });
-    expect(coarse.puppet.deformation).toBe('jointed');
+    expect(coarse.puppet.deformation).toBe('rigid');
     expect(coarse.reason).toMatch(/^smooth skinning lags a limb end/);
     // Twice as fine: about 4× the vertices of the default mesh.
     expect(chosen.puppet.mesh.vertices.length).toBeGreaterThan(3 * buildPuppet(sprite, { deformation: 'smooth' }).mesh.vertices.length);

@@ -25,8 +25,8 @@ export interface ExportRequest {
   /**
    * The editor's deformation mode, so that the export shows what the preview shows: `rigid`, the paper's rigid
    * parts; `jointed`, the jointed skin (for glTF, whose skin holds weights, as `smooth`, with a note); `smooth` (or
-   * absent), smooth skinning unless it folds a triangle or a limb lags (`chooseDeformation`: then the jointed
-   * skin, rigid parts for glTF, and the result's note says why).
+   * absent), smooth skinning unless it folds a triangle or a limb lags (`chooseDeformation`: then rigid parts,
+   * and the result's note says why).
    */
   readonly deformation?: 'smooth' | 'rigid' | 'jointed';
   readonly animation: Animation;

@@ -37,7 +37,7 @@ async function runExport(req: ExportRequest): Promise<{ files: ExportFile[]; not
   // A glTF skin holds blend weights, not the jointed seams (solved each frame): it gets smooth or rigid, as chosen.
   const jointedGltf = req.format === 'gltf' && req.deformation === 'jointed';
   const asked = req.deformation === 'rigid' || (req.deformation === 'jointed' && !jointedGltf) ? req.deformation : undefined;
-  const chosen = chooseDeformation(rig, animation, { ...(req.root !== undefined ? { root: req.root } : {}), ...(req.limits ? { limits: req.limits } : {}), ...(asked ? { deformation: asked } : {}) }, req.format === 'gltf' ? 'rigid' : 'jointed');
+  const chosen = chooseDeformation(rig, animation, { ...(req.root !== undefined ? { root: req.root } : {}), ...(req.limits ? { limits: req.limits } : {}), ...(asked ? { deformation: asked } : {}) });
   // Rigid parts asked for are what the preview showed: nothing to explain.
   const reason = chosen.reason ?? (jointedGltf ? 'smooth skinning used' : undefined);
   const note = req.deformation === 'rigid' ? undefined : jointedGltf ? `a glTF skin cannot hold the jointed seams: ${reason}` : reason;
