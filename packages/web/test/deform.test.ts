@@ -20,6 +20,35 @@ function drag(ed: Editor, from: { x: number; y: number }, to: { x: number; y: nu
   ed.pointerUp(to);
 }
 
+/** ARAP on the cross: two pins (left, top), then the right arm's end dragged 60 px down. Shapes before and after, the pins, the handle, the edit. */
+function arapDragOnCross(ed: Editor) {
+  ed.setTool('arap');
+  const v0 = ed.shown()!.deformed.slice();
+  for (const p of [{ x: 160, y: 300 }, { x: 300, y: 160 }]) {
+    ed.pointerDown(p);
+    ed.pointerUp(p);
+  }
+  const pins = Array.from(ed.current.pins!);
+  const from = { x: 440, y: 300 };
+  drag(ed, from, { x: 430, y: 360 });
+  const edit = ed.current.pose[ed.current.pose.length - 1] as ArapCommand;
+  const v1 = ed.posed()!.deformed;
+  // The handle: the vertex nearest the press.
+  let handle = 0;
+  for (let i = 0; i < v0.length / 2; i++) if (Math.hypot(v0[2 * i] - from.x, v0[2 * i + 1] - from.y) < Math.hypot(v0[2 * handle] - from.x, v0[2 * handle + 1] - from.y)) handle = i;
+  return { v0, v1, pins, handle, edit };
+}
+
+/** After `arapDragOnCross`: a Pose drag near the handle (which must pick a part); how far the handle then moved. */
+function turnNearHandle(ed: Editor, v1: Float64Array, handle: number): number {
+  ed.setTool('pose');
+  const beforeTurn = v1.slice();
+  const grab = { x: v1[2 * handle] - 30, y: v1[2 * handle + 1] - 10 };
+  expect(ed.pickAt(grab)).not.toBeNull();
+  drag(ed, grab, { x: grab.x + 20, y: grab.y - 60 });
+  return Math.hypot(ed.posed()!.deformed[2 * handle] - beforeTurn[2 * handle], ed.posed()!.deformed[2 * handle + 1] - beforeTurn[2 * handle + 1]);
+}
+
 describe('deformation in the editor (the cross)', () => {
   let ed: Editor;
   let tip: number;
@@ -77,37 +106,18 @@ describe('deformation in the editor (the cross)', () => {
   });
 
   it('ARAP: pins hold exactly, the dragged vertex follows the pointer, the shape is one undoable edit', () => {
-    ed.setTool('arap');
-    const v0 = ed.shown()!.deformed;
-    const left = { x: 160, y: 300 };
-    const top = { x: 300, y: 160 };
-    ed.pointerDown(left);
-    ed.pointerUp(left);
-    ed.pointerDown(top);
-    ed.pointerUp(top);
-    const pins = Array.from(ed.current.pins!);
+    const { v0, v1, pins, handle, edit } = arapDragOnCross(ed);
     expect(pins).toHaveLength(2);
-    const from = { x: 440, y: 300 };
-    drag(ed, from, { x: 430, y: 360 });
-    const edit = ed.current.pose[ed.current.pose.length - 1] as ArapCommand;
     expect(edit.type).toBe('arap');
-    const v1 = ed.posed()!.deformed;
     for (const p of pins) {
       expect(v1[2 * p]).toBeCloseTo(v0[2 * p], 9);
       expect(v1[2 * p + 1]).toBeCloseTo(v0[2 * p + 1], 9);
     }
     // The handle (nearest vertex to the press) moved by the drag.
-    let handle = 0;
-    for (let i = 0; i < v0.length / 2; i++) if (Math.hypot(v0[2 * i] - from.x, v0[2 * i + 1] - from.y) < Math.hypot(v0[2 * handle] - from.x, v0[2 * handle + 1] - from.y)) handle = i;
     expect(v1[2 * handle + 1] - v0[2 * handle + 1]).toBeCloseTo(60, 6);
     // FK after ARAP composes: the bent arm turns with its bone.
-    ed.setTool('pose');
-    const beforeTurn = ed.posed()!.deformed.slice();
-    const grab = { x: v1[2 * handle] - 30, y: v1[2 * handle + 1] - 10 };
-    expect(ed.pickAt(grab)).not.toBeNull();
-    drag(ed, grab, { x: grab.x + 20, y: grab.y - 60 });
+    expect(turnNearHandle(ed, v1, handle)).toBeGreaterThan(5);
     expect(ed.current.pose).toHaveLength(2);
-    expect(Math.hypot(ed.posed()!.deformed[2 * handle] - beforeTurn[2 * handle], ed.posed()!.deformed[2 * handle + 1] - beforeTurn[2 * handle + 1])).toBeGreaterThan(5);
     ed.undo();
     ed.undo();
     expect(Array.from(ed.posed()!.deformed)).toEqual(Array.from(v0)); // bit for bit: the same cached rest pose
@@ -178,31 +188,14 @@ describe('ARAP edits under the jointed default (the cross)', () => {
     await ed.openStroke(crossStroke());
     await flush();
     expect(ed.deformMode).toBe('jointed');
-    ed.setTool('arap');
-    const v0 = ed.shown()!.deformed.slice();
-    for (const p of [{ x: 160, y: 300 }, { x: 300, y: 160 }]) {
-      ed.pointerDown(p);
-      ed.pointerUp(p);
-    }
-    const pins = Array.from(ed.current.pins!);
-    const from = { x: 440, y: 300 };
-    drag(ed, from, { x: 430, y: 360 });
-    const edit = ed.current.pose[ed.current.pose.length - 1] as ArapCommand;
+    const { v0, v1, pins, handle, edit } = arapDragOnCross(ed);
     expect(edit.type).toBe('arap');
-    const v1 = ed.posed()!.deformed;
     // The jointed pose of the sculpted rest is the edit's shape (sculptJointedRest), to rounding.
     for (let i = 0; i < v1.length; i++) expect(Math.abs(v1[i] - edit.shape[i])).toBeLessThan(1e-6);
     for (const p of pins) expect(Math.hypot(v1[2 * p] - v0[2 * p], v1[2 * p + 1] - v0[2 * p + 1])).toBeLessThan(1e-6);
-    let handle = 0;
-    for (let i = 0; i < v0.length / 2; i++) if (Math.hypot(v0[2 * i] - from.x, v0[2 * i + 1] - from.y) < Math.hypot(v0[2 * handle] - from.x, v0[2 * handle + 1] - from.y)) handle = i;
     expect(v1[2 * handle + 1] - v0[2 * handle + 1]).toBeCloseTo(60, 6);
-    ed.setTool('pose');
-    const beforeTurn = v1.slice();
-    const grab = { x: v1[2 * handle] - 30, y: v1[2 * handle + 1] - 10 };
-    expect(ed.pickAt(grab)).not.toBeNull();
-    drag(ed, grab, { x: grab.x + 20, y: grab.y - 60 });
+    expect(turnNearHandle(ed, v1, handle)).toBeGreaterThan(5);
     expect(ed.current.pose).toHaveLength(2);
-    expect(Math.hypot(ed.posed()!.deformed[2 * handle] - beforeTurn[2 * handle], ed.posed()!.deformed[2 * handle + 1] - beforeTurn[2 * handle + 1])).toBeGreaterThan(5);
     ed.undo();
     ed.undo();
     expect(Array.from(ed.posed()!.deformed)).toEqual(Array.from(v0));

@@ -2,6 +2,7 @@ import type { Skeleton, TriMesh } from '../types.ts';
 import type { BoneHierarchy } from '../hierarchy/buildBoneHierarchy.ts';
 import type { SkinWeights } from '../skin/computeSkinWeights.ts';
 import { labelBoneRegions } from '../skin/labelBoneRegions.ts';
+import { partWeights } from '../skin/partWeights.ts';
 
 /**
  * Rigid skinning weights on the contour CDT: each vertex 1.0 to the deepest bone whose pick region holds
@@ -27,13 +28,7 @@ export function rigidSkinWeights(cdt: TriMesh, skeleton: Skeleton, hierarchy: Bo
       if (best[v] < 0 || depth[label] > depth[best[v]]) best[v] = label;
     }
   }
-  const bones = new Uint16Array(4 * vertexCount);
-  const weights = new Float32Array(4 * vertexCount);
-  for (let v = 0; v < vertexCount; v++) {
-    bones[4 * v] = best[v] < 0 ? boneCount : best[v];
-    weights[4 * v] = 1;
-  }
-  return { bonesPerVertex: 4, bones, weights };
+  return partWeights(best, boneCount);
 }
 
 function boneDepths(hierarchy: BoneHierarchy): Int32Array {

@@ -15,20 +15,17 @@ import type { JointedSkin } from './precomputeJointedSkin.ts';
  * @param out Optional result of the mesh's vertex length (no allocation of it when given).
  * @param sculpted Optional sculpted rest `[x0, y0, ...]`, image pixels, same length as the mesh's vertices.
  * @returns Posed vertices `[x0, y0, ...]`, image pixels.
- * @throws HoneError `BAD_ARGUMENT` when `transforms` is too short for the skin's transforms, or `out` or `sculpted` has the wrong length.
+ * @throws HoneError `BAD_ARGUMENT` when `transforms` holds fewer than the skin's bones and root, or `out` or `sculpted` has the wrong length.
  * @example const posed = poseJointedSkin(skin, poseSkeleton(h, rig.skeleton.joints, pose).transforms)
  */
 export function poseJointedSkin(skin: JointedSkin, transforms: BoneTransforms, out?: Float64Array, sculpted?: Float64Array): Float64Array {
-  const { pins, pinTransforms, labels } = skin;
+  const { pins, labels, boneCount, targets } = skin;
   const rest = skin.arap.rest;
-  const root = transforms.length / 6 - 1;
-  for (let i = 0; i < pinTransforms.length; i++) {
-    if (pinTransforms[i] > root) throw new HoneError('BAD_ARGUMENT', `pin ${i} follows transform ${pinTransforms[i]}, only ${root + 1} given`);
-  }
+  if (transforms.length < 6 * (boneCount + 1)) throw new HoneError('BAD_ARGUMENT', `the skin follows ${boneCount + 1} transforms, only ${Math.floor(transforms.length / 6)} given`);
   if (sculpted && sculpted.length !== rest.length) throw new HoneError('BAD_ARGUMENT', `sculpted rest holds ${sculpted.length / 2} points, the mesh ${rest.length / 2}`);
-  const targets = new Float64Array(2 * pins.length);
+  const transformOf = (v: number) => 6 * (labels[v] >= 0 ? labels[v] : boneCount);
   for (let i = 0; i < pins.length; i++) {
-    const m = 6 * pinTransforms[i];
+    const m = transformOf(pins[i]);
     const x = rest[2 * pins[i]];
     const y = rest[2 * pins[i] + 1];
     targets[2 * i] = transforms[m] * x + transforms[m + 2] * y + transforms[m + 4];
@@ -37,8 +34,7 @@ export function poseJointedSkin(skin: JointedSkin, transforms: BoneTransforms, o
   const result = solveArap(skin.arap, targets, out);
   if (!sculpted) return result;
   for (let v = 0; v < labels.length; v++) {
-    const m = 6 * (labels[v] >= 0 ? labels[v] : root);
-    if (m + 6 > transforms.length) throw new HoneError('BAD_ARGUMENT', `vertex ${v} follows transform ${m / 6}, only ${root + 1} given`);
+    const m = transformOf(v);
     const dx = sculpted[2 * v] - rest[2 * v];
     const dy = sculpted[2 * v + 1] - rest[2 * v + 1];
     result[2 * v] += transforms[m] * dx + transforms[m + 2] * dy;

@@ -12,12 +12,14 @@ export interface JointedSkin {
   readonly labels: Int32Array;
   /** Per mesh vertex, 1 when it lies in a seam band (solved), 0 when pinned to its part's bone. */
   readonly bands: Uint8Array;
-  /** The pinned vertex ids, ascending. */
+  /** The pinned vertex ids, ascending: each follows its label's transform (`boneCount` for label -1, the root's). */
   readonly pins: Int32Array;
-  /** Per pin, the transform it follows: a bone id, or the bone count for the root's own transform. */
-  readonly pinTransforms: Uint32Array;
+  /** The hierarchy's bone count: transform id `boneCount` is the root's own (`poseSkeleton`). */
+  readonly boneCount: number;
   /** ARAP's factored systems for these pins (`precomputeArap`). */
   readonly arap: ArapPrecomputation;
+  /** Scratch for `poseJointedSkin`: the pins' targets, `2 · pins.length` (overwritten by every pose). */
+  readonly targets: Float64Array;
 }
 
 /**
@@ -38,7 +40,7 @@ export interface JointedSkin {
  * @param skeleton The skeleton (joints in image pixels, origin top-left, y down).
  * @param hierarchy From `buildBoneHierarchy` on `skeleton`.
  * @param options The bands' reach (`findSeamBands`).
- * @returns The labels, bands, pins and factored systems.
+ * @returns The labels, bands, pins, factored systems and a scratch for the pins' targets.
  * @throws HoneError `BAD_ARGUMENT` from `labelSkinParts` (a mesh not linked to `cdt`) or `precomputeArap` (a
  *   mesh piece with fewer than two pins, a singular system).
  * @example const skin = precomputeJointedSkin(deformation, rig.mesh, rig.skeleton, hierarchy); poseJointedSkin(skin, transforms)
@@ -50,6 +52,5 @@ export function precomputeJointedSkin(mesh: DeformationMesh, cdt: TriMesh, skele
   const pinList: number[] = [];
   for (let v = 0; v < labels.length; v++) if (!bands[v]) pinList.push(v);
   const pins = Int32Array.from(pinList);
-  const pinTransforms = Uint32Array.from(pinList, (v) => (labels[v] >= 0 ? labels[v] : boneCount));
-  return { labels, bands, pins, pinTransforms, arap: precomputeArap(mesh, pins) };
+  return { labels, bands, pins, boneCount, arap: precomputeArap(mesh, pins), targets: new Float64Array(2 * pins.length) };
 }

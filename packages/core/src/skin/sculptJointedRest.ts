@@ -18,10 +18,9 @@ export function sculptJointedRest(skin: JointedSkin, transforms: BoneTransforms,
   const rest = skin.arap.rest;
   if (shape.length !== rest.length) throw new HoneError('BAD_ARGUMENT', `shape holds ${shape.length / 2} points, the mesh ${rest.length / 2}`);
   const posed = poseJointedSkin(skin, transforms);
-  const root = transforms.length / 6 - 1;
   const out = Float64Array.from(rest);
   for (let v = 0; v < skin.labels.length; v++) {
-    const m = 6 * (skin.labels[v] >= 0 ? skin.labels[v] : root);
+    const m = 6 * (skin.labels[v] >= 0 ? skin.labels[v] : skin.boneCount);
     const [a, b, c, d] = [transforms[m], transforms[m + 1], transforms[m + 2], transforms[m + 3]];
     const det = a * d - b * c;
     if (!(Math.abs(det) > 1e-12)) continue;

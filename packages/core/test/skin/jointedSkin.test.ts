@@ -8,6 +8,7 @@ import { precomputeJointedSkin, type JointedSkin } from '../../src/skin/precompu
 import { poseJointedSkin } from '../../src/skin/poseJointedSkin.ts';
 import { findSeamBands } from '../../src/skin/findSeamBands.ts';
 import { sculptJointedRest } from '../../src/skin/sculptJointedRest.ts';
+import { partWeights } from '../../src/skin/partWeights.ts';
 import { characterNames, loadCharacter, type Character } from './characters.ts';
 import { follow, limbBones, distanceToContour } from './follow.ts';
 
@@ -24,16 +25,17 @@ function invertedCount(triangles: Uint32Array, p: Float64Array): number {
 /** The paper's rigid parts as weights: each vertex with the bone of its CDT triangle's pick region. */
 function rigidWeights(c: Character) {
   const labels = labelBoneRegions(c.rig.mesh, c.rig.skeleton, c.hierarchy);
-  const n = c.mesh.vertices.length >> 1;
-  const B = c.hierarchy.boneHead.length;
-  const bones = new Uint16Array(4 * n).fill(B);
-  const weights = new Float32Array(4 * n);
-  for (let v = 0; v < n; v++) {
-    const l = labels[c.mesh.cdtTriangle[v]];
-    bones[4 * v] = l < 0 ? B : l;
-    weights[4 * v] = 1;
+  return partWeights(Int32Array.from(c.mesh.cdtTriangle, (t) => labels[t]), c.hierarchy.boneHead.length);
+}
+
+/** Expects every pinned vertex of the skin, from `rest`, where its part's transform takes it (1e-9 px). */
+function expectPinsOnBones(skin: JointedSkin, rest: Float64Array, transforms: Float64Array, posed: Float64Array): void {
+  for (const v of skin.pins) {
+    const m = 6 * (skin.labels[v] >= 0 ? skin.labels[v] : skin.boneCount);
+    const [x, y] = [rest[2 * v], rest[2 * v + 1]];
+    expect(Math.abs(posed[2 * v] - (transforms[m] * x + transforms[m + 2] * y + transforms[m + 4]))).toBeLessThan(1e-9);
+    expect(Math.abs(posed[2 * v + 1] - (transforms[m + 1] * x + transforms[m + 3] * y + transforms[m + 5]))).toBeLessThan(1e-9);
   }
-  return { bonesPerVertex: 4, bones, weights };
 }
 
 /**
@@ -95,15 +97,7 @@ describe('jointed skin on every shared character', () => {
         const B = c.hierarchy.boneHead.length;
         const angles = Float64Array.from({ length: B }, (_, k) => turns[k % turns.length]);
         const { transforms } = poseSkeleton(c.hierarchy, c.rig.skeleton.joints, { angles });
-        const posed = poseJointedSkin(c.jointed, transforms);
-        const rest = c.mesh.vertices;
-        for (let i = 0; i < c.jointed.pins.length; i++) {
-          const v = c.jointed.pins[i];
-          const m = 6 * c.jointed.pinTransforms[i];
-          const [x, y] = [rest[2 * v], rest[2 * v + 1]];
-          expect(Math.abs(posed[2 * v] - (transforms[m] * x + transforms[m + 2] * y + transforms[m + 4]))).toBeLessThan(1e-9);
-          expect(Math.abs(posed[2 * v + 1] - (transforms[m + 1] * x + transforms[m + 3] * y + transforms[m + 5]))).toBeLessThan(1e-9);
-        }
+        expectPinsOnBones(c.jointed, c.mesh.vertices, transforms, poseJointedSkin(c.jointed, transforms));
       }),
       { numRuns: 40 },
     );
@@ -177,14 +171,7 @@ describe('jointed skin on every shared character', () => {
       const later = Float64Array.from(angles);
       later[k] += 0.5;
       const t1 = poseSkeleton(c.hierarchy, c.rig.skeleton.joints, { angles: later }).transforms;
-      const posed = poseJointedSkin(c.jointed, t1, undefined, rest);
-      for (let i = 0; i < c.jointed.pins.length; i++) {
-        const v = c.jointed.pins[i];
-        const m = 6 * c.jointed.pinTransforms[i];
-        const [x, y] = [rest[2 * v], rest[2 * v + 1]];
-        expect(Math.abs(posed[2 * v] - (t1[m] * x + t1[m + 2] * y + t1[m + 4]))).toBeLessThan(1e-9);
-        expect(Math.abs(posed[2 * v + 1] - (t1[m + 1] * x + t1[m + 3] * y + t1[m + 5]))).toBeLessThan(1e-9);
-      }
+      expectPinsOnBones(c.jointed, rest, t1, poseJointedSkin(c.jointed, t1, undefined, rest));
     }
   });
 

@@ -45,7 +45,7 @@ export const targetVertices = 2500;
 const meshes = new WeakMap<RigData, DeformationMesh>();
 const byRoot = new WeakMap<RigData, Map<number, Deformation>>();
 
-/** The rig's deformation for a root joint (undefined: core's default root); cached. Throws core's HoneError. */
+/** The rig's deformation for a root joint (undefined: core's default root); cached. Throws core's HoneError (`smooth` when first read). */
 export function deformationOf(rig: RigData, root?: number): Deformation {
   let mesh = meshes.get(rig);
   if (!mesh) meshes.set(rig, (mesh = refinedMesh(rig)));
@@ -57,14 +57,22 @@ export function deformationOf(rig: RigData, root?: number): Deformation {
     // Several pieces: a forest, attached pieces hanging from their bones (model/pieces.ts).
     const hierarchy = rig.pieces ? piecesHierarchy({ ...rig, pieces: rig.pieces }, root) : buildBoneHierarchy(rig.skeleton, root);
     const rigid = rigidWeights(mesh, rig, hierarchy);
-    const smooth = computeSkinWeights(mesh, rig.mesh, rig.skeleton, hierarchy);
     const jointedSkin = rig.pieces ? null : jointedSkinOf(mesh, rig, hierarchy);
+    // Smooth weights (40–70 ms at the editor's mesh) only once the Smooth mode is used: the default is jointed.
+    let smooth: SkinWeights | null = null;
+    const pieces = rig.pieces;
     d = {
       mesh,
       hierarchy,
       jointed: jointedSkin ? partWeights(jointedSkin.labels, hierarchy.boneHead.length) : rigid,
       jointedSkin,
-      smooth: rig.pieces ? pieceSkinWeights(mesh, rig.pieces, smooth, rigid) : smooth,
+      get smooth() {
+        if (!smooth) {
+          const weights = computeSkinWeights(mesh, rig.mesh, rig.skeleton, hierarchy);
+          smooth = pieces ? pieceSkinWeights(mesh, pieces, weights, rigid) : weights;
+        }
+        return smooth;
+      },
       rigid,
       cdtVertexCount: rig.mesh.vertices.length >> 1,
     };
@@ -85,16 +93,7 @@ function refinedMesh(rig: RigData): DeformationMesh {
 /** The paper's rigid regions as skinning weights: each vertex moves with the bone of its CDT triangle only. */
 function rigidWeights(mesh: DeformationMesh, rig: RigData, hierarchy: BoneHierarchy): SkinWeights {
   const labels = rig.pieces ? pieceLabels({ ...rig, pieces: rig.pieces }, hierarchy) : labelBoneRegions(rig.mesh, rig.skeleton, hierarchy);
-  const count = mesh.vertices.length >> 1;
-  const boneCount = hierarchy.boneHead.length;
-  const bones = new Uint16Array(4 * count);
-  const weights = new Float32Array(4 * count);
-  for (let v = 0; v < count; v++) {
-    const label = labels[mesh.cdtTriangle[v]];
-    bones[4 * v] = label < 0 ? boneCount : label;
-    weights[4 * v] = 1;
-  }
-  return { bonesPerVertex: 4, bones, weights };
+  return partWeights(Int32Array.from(mesh.cdtTriangle, (t) => labels[t]), hierarchy.boneHead.length);
 }
 
 /** The jointed skin of a rig, or null when core cannot build it (then the jointed mode poses as rigid parts). */
