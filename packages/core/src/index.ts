@@ -59,6 +59,8 @@ export { findSeamBands, type SeamBandOptions } from './skin/findSeamBands.ts';
 export { labelSkinParts } from './skin/labelSkinParts.ts';
 export { partWeights } from './skin/partWeights.ts';
 export { vertexAdjacency, type VertexAdjacency } from './math/vertexAdjacency.ts';
+export { vertexCorners, type VertexCorners } from './math/vertexCorners.ts';
+export { precomputeUntangling, untangleTriangles, type Untangling } from './skin/untangleTriangles.ts';
 export { skinVertices } from './skin/skinVertices.ts';
 export { solveIK, type IKOptions, type IKResult } from './ik/solveIK.ts';
 export { limbChain } from './ik/limbChain.ts';

@@ -1,11 +1,13 @@
 import type { BoneTransforms } from '../types.ts';
 import { HoneError } from '../errors.ts';
 import { solveArap } from '../arap/solveArap.ts';
+import { untangleTriangles } from './untangleTriangles.ts';
 import type { JointedSkin } from './precomputeJointedSkin.ts';
 
 /**
  * Poses a jointed skin: each pinned vertex goes where its bone's transform takes its rest position, and the seam
- * bands are solved by ARAP between them (`solveArap`). At rest it returns the rest shape exactly.
+ * bands are solved by ARAP between them (`solveArap`), and band triangles ARAP folded are unfolded where moving
+ * band vertices can (`untangleTriangles`; the pins never move). At rest it returns the rest shape exactly.
  *
  * With `sculpted` (a rest shape an ARAP edit or keyed pins sculpted, see `sculptJointedRest`), each vertex also
  * carries its sculpt, p − rest, turned and scaled by its part's transform: the sculpt moves with the bones and
@@ -32,7 +34,16 @@ export function poseJointedSkin(skin: JointedSkin, transforms: BoneTransforms, o
     targets[2 * i + 1] = transforms[m + 1] * x + transforms[m + 3] * y + transforms[m + 5];
   }
   const result = solveArap(skin.arap, targets, out);
-  if (!sculpted) return result;
+  if (sculpted) carrySculpt(skin, transforms, sculpted, result);
+  untangleTriangles(skin.untangling, result);
+  return result;
+}
+
+/** Adds to `result` each vertex's sculpt (sculpted − rest), turned and scaled by its part's transform. */
+function carrySculpt(skin: JointedSkin, transforms: BoneTransforms, sculpted: Float64Array, result: Float64Array): void {
+  const { labels, boneCount } = skin;
+  const rest = skin.arap.rest;
+  const transformOf = (v: number) => 6 * (labels[v] >= 0 ? labels[v] : boneCount);
   for (let v = 0; v < labels.length; v++) {
     const m = transformOf(v);
     const dx = sculpted[2 * v] - rest[2 * v];
@@ -40,5 +51,4 @@ export function poseJointedSkin(skin: JointedSkin, transforms: BoneTransforms, o
     result[2 * v] += transforms[m] * dx + transforms[m + 2] * dy;
     result[2 * v + 1] += transforms[m + 1] * dx + transforms[m + 3] * dy;
   }
-  return result;
 }

@@ -9,6 +9,7 @@ import { poseJointedSkin } from '../../src/skin/poseJointedSkin.ts';
 import { findSeamBands } from '../../src/skin/findSeamBands.ts';
 import { sculptJointedRest } from '../../src/skin/sculptJointedRest.ts';
 import { partWeights } from '../../src/skin/partWeights.ts';
+import { solveArap } from '../../src/arap/solveArap.ts';
 import { characterNames, loadCharacter, type Character } from './characters.ts';
 import { follow, limbBones, distanceToContour } from './follow.ts';
 
@@ -62,6 +63,18 @@ function endShare(c: Character & { jointed: JointedSkin }, k: number, posed: Flo
     count++;
   }
   return count > 0 ? sum / count : 0;
+}
+
+/** The skin's ARAP solve alone, before `poseJointedSkin` untangles it. */
+function arapAlone(skin: JointedSkin, transforms: Float64Array): Float64Array {
+  const rest = skin.arap.rest;
+  const targets = new Float64Array(2 * skin.pins.length);
+  skin.pins.forEach((v, i) => {
+    const m = 6 * (skin.labels[v] >= 0 ? skin.labels[v] : skin.boneCount);
+    targets[2 * i] = transforms[m] * rest[2 * v] + transforms[m + 2] * rest[2 * v + 1] + transforms[m + 4];
+    targets[2 * i + 1] = transforms[m + 1] * rest[2 * v] + transforms[m + 3] * rest[2 * v + 1] + transforms[m + 5];
+  });
+  return solveArap(skin.arap, targets);
 }
 
 function turned(c: Character, k: number, angle: number) {
@@ -134,9 +147,43 @@ describe('jointed skin on every shared character', () => {
       lines.push(`${c.name} ${own}/${ownRigid}`);
     }
     console.log(`single bones at ±45° and ±90°: folded triangles, jointed / rigid: ${jointedFolds} / ${rigidFolds} (${lines.join(', ')}); limb ends (hand, foot, head) taking 90 % of a 90° turn of their limb's first bone: jointed ${followed} of ${limbs}, smooth ${smoothFollowed}`);
-    // Measured: 63 of 63 (smooth 19); folds 1,376 against 5,634.
+    // Measured: 63 of 63 (smooth 19); folds 202 against 5,634 (1,376 before the untangling).
     expect(followed).toBe(limbs);
-    expect(jointedFolds).toBeLessThan(rigidFolds / 3);
+    expect(jointedFolds).toBeLessThan(rigidFolds / 15);
+  });
+
+  it('every limb at ±90°: the untangling moves only band vertices and leaves far fewer folds than ARAP alone (printed)', () => {
+    let turns = 0;
+    let arapTurns = 0;
+    let untangledTurns = 0;
+    let arapFolds = 0;
+    let untangledFolds = 0;
+    for (const c of characters.values()) {
+      for (const k of limbBones(c)) {
+        for (const angle of [Math.PI / 2, -Math.PI / 2]) {
+          const { transforms } = turned(c, k, angle);
+          const alone = arapAlone(c.jointed, transforms);
+          const posed = poseJointedSkin(c.jointed, transforms);
+          for (let v = 0; v < c.jointed.labels.length; v++) {
+            if (c.jointed.bands[v]) continue;
+            expect(posed[2 * v], `${c.name} bone ${k} vertex ${v}`).toBe(alone[2 * v]);
+            expect(posed[2 * v + 1]).toBe(alone[2 * v + 1]);
+          }
+          const before = invertedCount(c.mesh.triangles, alone);
+          const after = invertedCount(c.mesh.triangles, posed);
+          expect(after, `${c.name} bone ${k}`).toBeLessThanOrEqual(before);
+          turns++;
+          arapFolds += before;
+          untangledFolds += after;
+          if (before > 0) arapTurns++;
+          if (after > 0) untangledTurns++;
+        }
+      }
+    }
+    console.log(`every limb at ±90°: ${turns} turns; ARAP alone folds ${arapFolds} triangles in ${arapTurns} turns, untangled ${untangledFolds} in ${untangledTurns}`);
+    // Measured: 595 in 102 of 126 turns, then 78 in 26.
+    expect(untangledFolds).toBeLessThan(arapFolds / 5);
+    expect(untangledTurns).toBeLessThan(arapTurns / 3);
   });
 
   it('nothing outside the turned part and its seam bands moves', () => {
