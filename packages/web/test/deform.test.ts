@@ -201,3 +201,32 @@ describe('ARAP edits under the jointed default (the cross)', () => {
     expect(Array.from(ed.posed()!.deformed)).toEqual(Array.from(v0));
   });
 });
+
+describe('an ARAP drag in progress (the cross)', () => {
+  it('each frame shows the solved shape, the bones where they were, and the release commits what the last frame showed (jointed and smooth)', async () => {
+    for (const mode of ['jointed', 'smooth'] as const) {
+      const ed = new Editor(strokePipeline());
+      ed.setDeformMode(mode);
+      await ed.openStroke(crossStroke());
+      await flush();
+      ed.setTool('arap');
+      const joints = ed.shown()!.joints.slice();
+      const from = { x: 440, y: 300 };
+      ed.pointerMove(from);
+      ed.pointerDown(from);
+      ed.pointerMove({ x: 436, y: 330 });
+      ed.pointerMove({ x: 430, y: 360 });
+      const draft = ed.draft;
+      expect(draft?.type, mode).toBe('arap');
+      const frame = ed.shown()!;
+      expect(frame.deformed, mode).toBe((draft as ArapCommand).shape);
+      expect(Array.from(frame.joints), mode).toEqual(Array.from(joints));
+      const last = frame.deformed.slice();
+      ed.pointerUp({ x: 430, y: 360 });
+      const committed = ed.posed()!.deformed;
+      let worst = 0;
+      for (let i = 0; i < last.length; i++) worst = Math.max(worst, Math.abs(committed[i] - last[i]));
+      expect(worst, mode).toBeLessThan(1e-4); // smooth: 1.3e-5 px, the blended transforms inverted and applied again
+    }
+  });
+});

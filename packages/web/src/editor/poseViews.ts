@@ -45,6 +45,12 @@ export function shownPoints(editor: Editor): PosedPoints | null {
   const rig = editor.current.rig;
   const d = editor.deformation();
   if (!base || !rig || !d || (!editor.preview && !editor.draft)) return base;
+  // An ARAP drag's frame is its solved shape (folding it into a sculpted rest and posing that gives the shape
+  // back): showing it as is saves a sculpt and a skin solve per frame; the bones do not move.
+  const draft = editor.draft;
+  if (!editor.preview && draft?.type === 'arap' && draft.shape.length === d.mesh.vertices.length) {
+    return { vertices: draft.shape.subarray(0, 2 * d.cdtVertexCount), joints: base.joints, deformed: draft.shape };
+  }
   return posePoints(rig, d, weightsOf(d, editor.deformMode), editor.withDraft()!);
 }
 
