@@ -52,7 +52,7 @@ export { buildBoneHierarchy, type BoneHierarchy } from './hierarchy/buildBoneHie
 export { poseSkeleton, type SkeletonPose, type PosedSkeleton } from './hierarchy/poseSkeleton.ts';
 export { turnPickedPart } from './hierarchy/turnPickedPart.ts';
 export { computeSkinWeights, type SkinWeights } from './skin/computeSkinWeights.ts';
-export { precomputeJointedSkin, type JointedSkin } from './skin/precomputeJointedSkin.ts';
+export { precomputeJointedSkin, precomputeJointedSkinOfParts, type JointedSkin } from './skin/precomputeJointedSkin.ts';
 export { poseJointedSkin } from './skin/poseJointedSkin.ts';
 export { sculptJointedRest } from './skin/sculptJointedRest.ts';
 export { findSeamBands, type SeamBandOptions } from './skin/findSeamBands.ts';

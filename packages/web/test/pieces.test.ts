@@ -31,6 +31,14 @@ describe('several pieces in the editor', () => {
     expect(bones[1]).toBeGreaterThan(0);
     expect(bones[2]).toBeGreaterThan(bones[1]);
     expect(ed.deformation()).not.toBeNull();
+    // The default Jointed mode has a jointed skin over both pieces (seams bent by ARAP, not rigid parts).
+    expect(ed.deformMode).toBe('jointed');
+    const skin = ed.deformation()!.jointedSkin!;
+    expect(skin).not.toBeNull();
+    const piecesWithBands = new Set<number>();
+    const d = ed.deformation()!;
+    for (let v = 0; v < skin.bands.length; v++) if (skin.bands[v]) piecesWithBands.add(rig.pieces!.trianglePiece[d.mesh.cdtTriangle[v]]);
+    expect([...piecesWithBands].sort()).toEqual([0, 1]);
     pipeline.pieces = false;
     await ed.setDetail(0.5);
     expect(ed.current.rig!.pieces).toBeUndefined();
@@ -70,6 +78,7 @@ describe('several pieces in the editor', () => {
     expect(rig.skeleton.bones.length / 2).toBe(rig.pieces!.boneStarts[2] + 1);
     const last = ed.doc.done.at(-1)!;
     expect(last.type === 'replace' && last.label).toBe('attach piece');
+    expect(ed.deformation()!.jointedSkin).not.toBeNull();
     // Turn the head: every hat vertex turns with it, about the head's pivot, by the head's angle.
     const headBefore = pieceVertices(ed, 0);
     turn(ed, HEAD, 30);

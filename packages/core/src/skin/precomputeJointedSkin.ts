@@ -1,4 +1,5 @@
 import type { Skeleton, TriMesh } from '../types.ts';
+import { HoneError } from '../errors.ts';
 import type { BoneHierarchy } from '../hierarchy/buildBoneHierarchy.ts';
 import type { DeformationMesh } from '../refine/refineMesh.ts';
 import type { ArapPrecomputation } from '../arap/ArapPrecomputation.ts';
@@ -50,7 +51,22 @@ export interface JointedSkin {
  * @example const skin = precomputeJointedSkin(deformation, rig.mesh, rig.skeleton, hierarchy); poseJointedSkin(skin, transforms)
  */
 export function precomputeJointedSkin(mesh: DeformationMesh, cdt: TriMesh, skeleton: Skeleton, hierarchy: BoneHierarchy, options: SeamBandOptions = {}): JointedSkin {
-  const labels = labelSkinParts(mesh, cdt, skeleton, hierarchy);
+  return precomputeJointedSkinOfParts(mesh, labelSkinParts(mesh, cdt, skeleton, hierarchy), hierarchy, options);
+}
+
+/**
+ * `precomputeJointedSkin` for parts labelled by the caller: e.g. a rig of several pieces, whose attached pieces
+ * move with the bones they hang on (the editor's pieces).
+ * @param mesh The deformation mesh, image pixels.
+ * @param labels Per mesh vertex, its bone id or -1 (the root's own part), e.g. `labelSkinParts`.
+ * @param hierarchy The bone hierarchy the labels refer to.
+ * @param options The bands' reach (`findSeamBands`).
+ * @returns As `precomputeJointedSkin`.
+ * @throws HoneError `BAD_ARGUMENT` when `labels` does not hold one label per vertex, or from `precomputeArap` (a mesh piece with fewer than two pins, a singular system).
+ * @example const skin = precomputeJointedSkinOfParts(deformation, labels, hierarchy)
+ */
+export function precomputeJointedSkinOfParts(mesh: DeformationMesh, labels: Int32Array, hierarchy: BoneHierarchy, options: SeamBandOptions = {}): JointedSkin {
+  if (labels.length !== mesh.vertices.length >> 1) throw new HoneError('BAD_ARGUMENT', `${labels.length} part labels for ${mesh.vertices.length >> 1} vertices`);
   const bands = findSeamBands(mesh, labels, hierarchy, mesh.spacing, options);
   const boneCount = hierarchy.boneHead.length;
   const pinList: number[] = [];

@@ -3,10 +3,11 @@ import { estimateRefinedVertices } from '../../../core/src/refine/estimateRefine
 import { buildBoneHierarchy, type BoneHierarchy } from '../../../core/src/hierarchy/buildBoneHierarchy.ts';
 import { computeSkinWeights, type SkinWeights } from '../../../core/src/skin/computeSkinWeights.ts';
 import { labelBoneRegions } from '../../../core/src/skin/labelBoneRegions.ts';
-import { precomputeJointedSkin, type JointedSkin } from '../../../core/src/skin/precomputeJointedSkin.ts';
+import { precomputeJointedSkinOfParts, type JointedSkin } from '../../../core/src/skin/precomputeJointedSkin.ts';
+import { labelSkinParts } from '../../../core/src/skin/labelSkinParts.ts';
 import { partWeights } from '../../../core/src/skin/partWeights.ts';
 import type { RigData } from './types.ts';
-import { pieceLabels, piecesHierarchy, pieceSkinWeights } from './pieces.ts';
+import { pieceLabels, piecesHierarchy, pieceSkinWeights, attachedPieceParts } from './pieces.ts';
 
 /**
  * How the posed picture follows the bones: jointed (each part follows its bone exactly, the seams between parts
@@ -56,8 +57,9 @@ export function deformationOf(rig: RigData, root?: number): Deformation {
   if (!d) {
     // Several pieces: a forest, attached pieces hanging from their bones (model/pieces.ts).
     const hierarchy = rig.pieces ? piecesHierarchy({ ...rig, pieces: rig.pieces }, root) : buildBoneHierarchy(rig.skeleton, root);
-    const rigid = rigidWeights(mesh, rig, hierarchy);
-    const jointedSkin = rig.pieces ? null : jointedSkinOf(mesh, rig, hierarchy);
+    const rigidParts = rigidLabels(mesh, rig, hierarchy);
+    const rigid = partWeights(rigidParts, hierarchy.boneHead.length);
+    const jointedSkin = jointedSkinOf(mesh, rig, hierarchy, rigidParts);
     // Smooth weights (40–70 ms at the editor's mesh) only once the Smooth mode is used: the default is jointed.
     let smooth: SkinWeights | null = null;
     const pieces = rig.pieces;
@@ -90,16 +92,21 @@ function refinedMesh(rig: RigData): DeformationMesh {
   return refineMesh(rig.mesh, { density });
 }
 
-/** The paper's rigid regions as skinning weights: each vertex moves with the bone of its CDT triangle only. */
-function rigidWeights(mesh: DeformationMesh, rig: RigData, hierarchy: BoneHierarchy): SkinWeights {
+/** The paper's rigid regions per deformation vertex: the bone of its CDT triangle, or -1 (the root's part). */
+function rigidLabels(mesh: DeformationMesh, rig: RigData, hierarchy: BoneHierarchy): Int32Array {
   const labels = rig.pieces ? pieceLabels({ ...rig, pieces: rig.pieces }, hierarchy) : labelBoneRegions(rig.mesh, rig.skeleton, hierarchy);
-  return partWeights(Int32Array.from(mesh.cdtTriangle, (t) => labels[t]), hierarchy.boneHead.length);
+  return Int32Array.from(mesh.cdtTriangle, (t) => labels[t]);
 }
 
-/** The jointed skin of a rig, or null when core cannot build it (then the jointed mode poses as rigid parts). */
-function jointedSkinOf(mesh: DeformationMesh, rig: RigData, hierarchy: BoneHierarchy): JointedSkin | null {
+/**
+ * The jointed skin of a rig, or null when core cannot build it (then the jointed mode poses as rigid parts). With
+ * pieces, attached pieces take their rigid parts (as their smooth weights do, `pieceSkinWeights`), and the seams
+ * between those parts bend too.
+ */
+function jointedSkinOf(mesh: DeformationMesh, rig: RigData, hierarchy: BoneHierarchy, rigidParts: Int32Array): JointedSkin | null {
   try {
-    return precomputeJointedSkin(mesh, rig.mesh, rig.skeleton, hierarchy);
+    const parts = labelSkinParts(mesh, rig.mesh, rig.skeleton, hierarchy);
+    return precomputeJointedSkinOfParts(mesh, rig.pieces ? attachedPieceParts(mesh, rig.pieces, parts, rigidParts) : parts, hierarchy);
   } catch {
     return null;
   }

@@ -87,3 +87,21 @@ export function pieceSkinWeights(mesh: DeformationMesh, layout: PieceLayout, smo
   }
   return { ...smooth, bones, weights };
 }
+
+/**
+ * Jointed-skin parts for a merged rig: core's skin parts (`labelSkinParts`) for the vertices of pieces that hang
+ * on nothing, and for attached pieces each vertex's rigid bone (their bone, or the link carrying them), as in
+ * `pieceSkinWeights`.
+ * @param parts Per deformation vertex, its skin part's bone or -1.
+ * @param rigidParts Per deformation vertex, its rigid region's bone or -1.
+ */
+export function attachedPieceParts(mesh: DeformationMesh, layout: PieceLayout, parts: Int32Array, rigidParts: Int32Array): Int32Array {
+  if (layout.links.length === 0) return parts;
+  const attached = new Set(layout.links.map((l) => l.piece));
+  const out = parts.slice();
+  for (let v = 0; v < out.length; v++) {
+    if (!attached.has(layout.trianglePiece[mesh.cdtTriangle[v]])) continue;
+    out[v] = rigidParts[v];
+  }
+  return out;
+}
