@@ -95,7 +95,7 @@ function fitRotations(pre: ArapPrecomputation): void {
       dot += px * d[2 * v] + py * d[2 * v + 1];
       cross += px * d[2 * v + 1] - py * d[2 * v];
     }
-    const r = Math.hypot(dot, cross);
+    const r = Math.sqrt(dot * dot + cross * cross); // not Math.hypot: several times slower in V8, and no overflow is possible here
     rotations[2 * t] = r > 0 ? dot / r : 1;
     rotations[2 * t + 1] = r > 0 ? cross / r : 0;
   }

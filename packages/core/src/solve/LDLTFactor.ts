@@ -62,10 +62,13 @@ export interface SparseHermitianMatrix extends SparseSymmetricMatrix {
 
 /**
  * A numeric LDLᴴ factorisation P·H·Pᵀ = L·D·Lᴴ of a Hermitian positive-definite matrix: L complex unit lower
- * triangular (real parts in `values`, imaginary parts in `imaginary`), D real positive.
- * `work` holds 2·size numbers of scratch (interleaved re, im) for `solveLDLTHermitian`.
+ * triangular, D real positive. `work` holds 2·size numbers of scratch (interleaved re, im) for `solveLDLTHermitian`.
  */
 export interface LDLTHermitianFactor extends LDLTFactor {
-  /** Imaginary parts of L's strictly-lower entries, alongside `values`. */
-  readonly imaginary: Float64Array;
+  /**
+   * L's strictly-lower entries as complex numbers, interleaved: entry p (of `rowIndices`) is
+   * `values[2p] + i·values[2p + 1]`. Why interleaved: the solves read both parts of each entry together, and one
+   * stream is about a quarter faster than two (20k-vertex ARAP system: 4.1–4.6 ms against 5.9 ms per solve).
+   */
+  readonly values: Float64Array;
 }

@@ -26,17 +26,17 @@ export function numericLDLTHermitian(symbolic: LDLTSymbolic, matrix: SparseHermi
   }
   const nnzL = symbolic.columnStarts[n];
   const factor: LDLTHermitianFactor = into ?? {
-    ...symbolic, rowIndices: new Int32Array(nnzL), values: new Float64Array(nnzL), imaginary: new Float64Array(nnzL),
+    ...symbolic, rowIndices: new Int32Array(nnzL), values: new Float64Array(2 * nnzL),
     diagonal: new Float64Array(n), work: new Float64Array(2 * n),
   };
   const { parent, columnStarts: Lp, upperColumnStarts: Cp, upperRowIndices: Ci, upperSource: source, upperConjugate: conj } = symbolic;
   const { scratchValues: Y, scratchPattern: pattern, scratchFlags: flags, scratchCounts: Lnz } = symbolic;
-  const { rowIndices: Li, values: Lr, imaginary: Lm, diagonal: D } = factor;
+  const { rowIndices: Li, values: L, diagonal: D } = factor;
   const Ar = matrix.values;
   const Am = matrix.imaginary;
   for (let k = 0; k < n; k++) {
-    Y[k] = 0; // real parts in Y[0..n), imaginary parts in Y[n..2n)
-    Y[n + k] = 0;
+    Y[2 * k] = 0; // interleaved: row i's real part in Y[2i], imaginary in Y[2i + 1]
+    Y[2 * k + 1] = 0;
     let top = n;
     flags[k] = k;
     Lnz[k] = 0;
@@ -44,8 +44,8 @@ export function numericLDLTHermitian(symbolic: LDLTSymbolic, matrix: SparseHermi
     for (let p = Cp[k]; p < Cp[k + 1]; p++) {
       let i = Ci[p];
       const s = source[p];
-      Y[i] += Ar[s];
-      Y[n + i] += conj[p] ? -Am[s] : Am[s];
+      Y[2 * i] += Ar[s];
+      Y[2 * i + 1] += conj[p] ? -Am[s] : Am[s];
       if (i === k) akk += Ar[s];
       let length = 0;
       for (; flags[i] !== k; i = parent[i]) {
@@ -54,26 +54,28 @@ export function numericLDLTHermitian(symbolic: LDLTSymbolic, matrix: SparseHermi
       }
       while (length > 0) pattern[--top] = pattern[--length];
     }
-    let dk = Y[k];
-    Y[k] = 0;
-    Y[n + k] = 0;
+    let dk = Y[2 * k];
+    Y[2 * k] = 0;
+    Y[2 * k + 1] = 0;
     for (; top < n; top++) {
       const i = pattern[top];
-      const yr = Y[i];
-      const ym = Y[n + i];
-      Y[i] = 0;
-      Y[n + i] = 0;
+      const yr = Y[2 * i];
+      const ym = Y[2 * i + 1];
+      Y[2 * i] = 0;
+      Y[2 * i + 1] = 0;
       const end = Lp[i] + Lnz[i];
       for (let p = Lp[i]; p < end; p++) {
-        const r = Li[p];
-        Y[r] -= Lr[p] * yr - Lm[p] * ym;
-        Y[n + r] -= Lr[p] * ym + Lm[p] * yr;
+        const r = 2 * Li[p];
+        const lr = L[2 * p];
+        const lm = L[2 * p + 1];
+        Y[r] -= lr * yr - lm * ym;
+        Y[r + 1] -= lr * ym + lm * yr;
       }
       const di = D[i];
       dk -= (yr * yr + ym * ym) / di; // L[k,i] = conj(y_i) / D_i, and D_k −= L[k,i]·y_i = |y_i|² / D_i
       Li[end] = k;
-      Lr[end] = yr / di;
-      Lm[end] = -ym / di;
+      L[2 * end] = yr / di;
+      L[2 * end + 1] = -ym / di;
       Lnz[i]++;
     }
     if (!(akk > 0) || !(dk > pivotTolerance * akk) || !Number.isFinite(dk)) {

@@ -19,7 +19,7 @@ export function solveLDLTHermitian(factor: LDLTHermitianFactor, rhs: Float64Arra
   if (rhs.length !== 2 * n || result.length !== 2 * n) {
     throw new HoneError('BAD_ARGUMENT', `vector length ${rhs.length} / ${result.length} does not match 2 × the factor's size ${n}`);
   }
-  const { permutation: perm, columnStarts: Lp, rowIndices: Li, values: Lr, imaginary: Lm, diagonal: D, work: x } = factor;
+  const { permutation: perm, columnStarts: Lp, rowIndices: Li, values: L, diagonal: D, work: x } = factor;
   for (let k = 0; k < n; k++) {
     x[2 * k] = rhs[2 * perm[k]];
     x[2 * k + 1] = rhs[2 * perm[k] + 1];
@@ -29,8 +29,10 @@ export function solveLDLTHermitian(factor: LDLTHermitianFactor, rhs: Float64Arra
     const xm = x[2 * j + 1];
     for (let p = Lp[j], end = Lp[j + 1]; p < end; p++) {
       const r = 2 * Li[p];
-      x[r] -= Lr[p] * xr - Lm[p] * xm;
-      x[r + 1] -= Lr[p] * xm + Lm[p] * xr;
+      const lr = L[2 * p];
+      const lm = L[2 * p + 1];
+      x[r] -= lr * xr - lm * xm;
+      x[r + 1] -= lr * xm + lm * xr;
     }
   }
   for (let j = 0; j < n; j++) {
@@ -42,9 +44,13 @@ export function solveLDLTHermitian(factor: LDLTHermitianFactor, rhs: Float64Arra
     let sm = x[2 * j + 1];
     for (let p = Lp[j], end = Lp[j + 1]; p < end; p++) {
       const r = 2 * Li[p];
+      const lr = L[2 * p];
+      const lm = L[2 * p + 1];
+      const yr = x[r];
+      const ym = x[r + 1];
       // (Lᴴ)[j, r] = conj(L[r, j])
-      sr -= Lr[p] * x[r] + Lm[p] * x[r + 1];
-      sm -= Lr[p] * x[r + 1] - Lm[p] * x[r];
+      sr -= lr * yr + lm * ym;
+      sm -= lr * ym - lm * yr;
     }
     x[2 * j] = sr;
     x[2 * j + 1] = sm;
