@@ -10,8 +10,7 @@ import { join } from 'node:path';
 import { buildArapSystems } from '../src/arap/buildArapSystems.ts';
 import { precomputeArap } from '../src/arap/precomputeArap.ts';
 import { solveArap } from '../src/arap/solveArap.ts';
-import { numericLDLT } from '../src/solve/numericLDLT.ts';
-import { numericLDLTHermitian } from '../src/solve/numericLDLTHermitian.ts';
+import { numericLDLTAlongside } from '../src/solve/numericLDLTAlongside.ts';
 import { orderMinimumDegree } from '../src/solve/orderMinimumDegree.ts';
 import { symbolicLDLT } from '../src/solve/symbolicLDLT.ts';
 import type { TriMesh } from '../src/types.ts';
@@ -51,8 +50,7 @@ function benchOurs(mesh: TriMesh, pins: Int32Array, reps: number, frames: number
     const perm = orderMinimumDegree(systems.rigid);
     orderMs.push(performance.now() - t);
     const symbolic = symbolicLDLT(systems.rigid, perm);
-    numericLDLT(symbolic, systems.rigid);
-    numericLDLTHermitian(symbolic, systems.similarity);
+    numericLDLTAlongside(symbolic, systems.rigid, systems.similarity); // as precomputeArap does
     factorMs.push(performance.now() - t);
     t = performance.now();
     precomputeArap(mesh, pins);

@@ -1,7 +1,6 @@
 import { HoneError, isHoneError } from '../errors.ts';
 import type { LDLTFactor, LDLTHermitianFactor } from '../solve/LDLTFactor.ts';
-import { numericLDLT } from '../solve/numericLDLT.ts';
-import { numericLDLTHermitian } from '../solve/numericLDLTHermitian.ts';
+import { numericLDLTAlongside } from '../solve/numericLDLTAlongside.ts';
 import { symbolicLDLT } from '../solve/symbolicLDLT.ts';
 import type { TriMesh } from '../types.ts';
 import type { ArapPrecomputation, PinCoupling } from './ArapPrecomputation.ts';
@@ -43,8 +42,9 @@ export function precomputeArap(mesh: TriMesh, pinnedVertices: Int32Array): ArapP
     const systems = buildArapSystems(vertices, triangles, freeIndex, pinIndex, freeCount);
     const symbolic = symbolicLDLT(systems.rigid);
     try {
-      rigidFactor = numericLDLT(symbolic, systems.rigid);
-      similarityFactor = numericLDLTHermitian(symbolic, systems.similarity);
+      const factors = numericLDLTAlongside(symbolic, systems.rigid, systems.similarity);
+      rigidFactor = factors.real;
+      similarityFactor = factors.hermitian;
     } catch (error) {
       if (!isHoneError(error)) throw error;
       throw new HoneError('BAD_ARGUMENT', `ARAP system is singular (degenerate triangles, or a piece joined to the rest only at a vertex): ${error.message}`);

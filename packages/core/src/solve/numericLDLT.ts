@@ -1,4 +1,5 @@
 import { HoneError } from '../errors.ts';
+import { pushEliminationPath } from './pushEliminationPath.ts';
 import type { SparseSymmetricMatrix } from '../types.ts';
 import type { LDLTFactor, LDLTSymbolic } from './LDLTFactor.ts';
 
@@ -42,17 +43,11 @@ export function numericLDLT(symbolic: LDLTSymbolic, matrix: SparseSymmetricMatri
     Lnz[k] = 0;
     let akk = 0;
     for (let p = Cp[k]; p < Cp[k + 1]; p++) {
-      let i = Ci[p];
+      const i = Ci[p];
       const a = Ax[source[p]];
       Y[i] += a;
       if (i === k) akk += a;
-      // Collect the path from i up to a marked node, then push it on the stack in reverse (topological order).
-      let length = 0;
-      for (; flags[i] !== k; i = parent[i]) {
-        pattern[length++] = i;
-        flags[i] = k;
-      }
-      while (length > 0) pattern[--top] = pattern[--length];
+      top = pushEliminationPath(i, k, parent, flags, pattern, top);
     }
     let dk = Y[k];
     Y[k] = 0;

@@ -1,4 +1,5 @@
 import { HoneError } from '../errors.ts';
+import { pushEliminationPath } from './pushEliminationPath.ts';
 import type { LDLTHermitianFactor, LDLTSymbolic, SparseHermitianMatrix } from './LDLTFactor.ts';
 
 /** As in `numericLDLT`: a pivot at or below this fraction of its diagonal entry means "not positive-definite". */
@@ -42,17 +43,12 @@ export function numericLDLTHermitian(symbolic: LDLTSymbolic, matrix: SparseHermi
     Lnz[k] = 0;
     let akk = 0;
     for (let p = Cp[k]; p < Cp[k + 1]; p++) {
-      let i = Ci[p];
+      const i = Ci[p];
       const s = source[p];
       Y[2 * i] += Ar[s];
       Y[2 * i + 1] += conj[p] ? -Am[s] : Am[s];
       if (i === k) akk += Ar[s];
-      let length = 0;
-      for (; flags[i] !== k; i = parent[i]) {
-        pattern[length++] = i;
-        flags[i] = k;
-      }
-      while (length > 0) pattern[--top] = pattern[--length];
+      top = pushEliminationPath(i, k, parent, flags, pattern, top);
     }
     let dk = Y[2 * k];
     Y[2 * k] = 0;

@@ -3,6 +3,8 @@ import { describe, expect, it } from 'vitest';
 import { buildSparseSymmetric } from '../../src/solve/buildSparseSymmetric.ts';
 import type { SparseHermitianMatrix } from '../../src/solve/LDLTFactor.ts';
 import { numericLDLTHermitian } from '../../src/solve/numericLDLTHermitian.ts';
+import { numericLDLT } from '../../src/solve/numericLDLT.ts';
+import { numericLDLTAlongside } from '../../src/solve/numericLDLTAlongside.ts';
 import { solveLDLTHermitian } from '../../src/solve/solveLDLTHermitian.ts';
 import { symbolicLDLT } from '../../src/solve/symbolicLDLT.ts';
 import { denseSolve } from './dense.ts';
@@ -68,3 +70,40 @@ describe('numericLDLTHermitian and solveLDLTHermitian', () => {
     expect(() => numericLDLTHermitian(symbolicLDLT(matrix), matrix)).toThrow(/not positive-definite/);
   });
 });
+
+describe('numericLDLTAlongside', () => {
+  it('gives both factors bit for bit as numericLDLT and numericLDLTHermitian do, sharing the row indices', () => {
+    fc.assert(
+      fc.property(hermitianArbitrary, ({ matrix }) => {
+        // The real system: the Hermitian one's real parts made diagonally dominant (same pattern).
+        const real = { ...matrix, values: matrix.values.map((v, i) => v + (matrix.rowIndices[i] === columnOf(matrix, i) ? 2 : 0)) };
+        const symbolic = symbolicLDLT(real);
+        const both = numericLDLTAlongside(symbolic, real, matrix);
+        const alone = numericLDLT(symbolicLDLT(real), real);
+        const aloneHermitian = numericLDLTHermitian(symbolicLDLT(real), matrix);
+        expect(both.real.rowIndices).toBe(both.hermitian.rowIndices);
+        expect(Array.from(both.real.rowIndices)).toEqual(Array.from(alone.rowIndices));
+        expect(Array.from(both.real.values)).toEqual(Array.from(alone.values));
+        expect(Array.from(both.real.diagonal)).toEqual(Array.from(alone.diagonal));
+        expect(Array.from(both.hermitian.values)).toEqual(Array.from(aloneHermitian.values));
+        expect(Array.from(both.hermitian.diagonal)).toEqual(Array.from(aloneHermitian.diagonal));
+      }),
+      { numRuns: 100 },
+    );
+  });
+  it('throws BAD_ARGUMENT when either matrix is not positive-definite', () => {
+    const real = buildSparseSymmetric(2, [0, 1, 1], [0, 0, 1], [1, 0, 1]);
+    const bad: SparseHermitianMatrix = { ...real, imaginary: Float64Array.of(0, 2, 0) };
+    const good: SparseHermitianMatrix = { ...real, imaginary: Float64Array.of(0, 0.5, 0) };
+    expect(() => numericLDLTAlongside(symbolicLDLT(real), real, bad)).toThrow(/not positive-definite/);
+    const singular = buildSparseSymmetric(2, [0, 1, 1], [0, 0, 1], [1, 1, 1]);
+    expect(() => numericLDLTAlongside(symbolicLDLT(singular), singular, good)).toThrow(/not positive-definite/);
+  });
+});
+
+/** The column of stored entry i of a CSC matrix. */
+function columnOf(matrix: SparseHermitianMatrix, i: number): number {
+  let j = 0;
+  while (matrix.columnStarts[j + 1] <= i) j++;
+  return j;
+}
