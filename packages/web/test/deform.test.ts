@@ -230,3 +230,44 @@ describe('an ARAP drag in progress (the cross)', () => {
     }
   });
 });
+
+describe('an ARAP drag that folds the mesh (the cross)', () => {
+  it('shows fewer folded triangles than ARAP alone gives for the same pins and handle, the pins and the handle exact', async () => {
+    const { precomputeArap } = await import('../../core/src/arap/precomputeArap.ts');
+    const { solveArap } = await import('../../core/src/arap/solveArap.ts');
+    const ed = new Editor(strokePipeline());
+    await ed.openStroke(crossStroke());
+    await flush();
+    ed.setTool('arap');
+    for (const p of [{ x: 160, y: 300 }, { x: 300, y: 160 }]) {
+      ed.pointerDown(p);
+      ed.pointerUp(p);
+    }
+    const rest = ed.shown()!.deformed.slice();
+    const d = ed.deformation()!;
+    const from = { x: 440, y: 300 };
+    let handle = 0;
+    for (let i = 0; i < rest.length / 2; i++) if (Math.hypot(rest[2 * i] - from.x, rest[2 * i + 1] - from.y) < Math.hypot(rest[2 * handle] - from.x, rest[2 * handle + 1] - from.y)) handle = i;
+    const to = { x: 300, y: 290 };
+    drag(ed, from, to, 12);
+    const shown = ed.posed()!.deformed;
+    const pins = [...Array.from(ed.current.pins!), handle];
+    const targets = new Float64Array(2 * pins.length);
+    pins.forEach((v, k) => targets.set([rest[2 * v], rest[2 * v + 1]], 2 * k));
+    targets.set([to.x + rest[2 * handle] - from.x, to.y + rest[2 * handle + 1] - from.y], targets.length - 2);
+    const alone = solveArap(precomputeArap({ vertices: rest, triangles: d.mesh.triangles, neighbors: d.mesh.neighbors }, Int32Array.from(pins)), targets);
+    const folded = (p: Float64Array) => {
+      const t = d.mesh.triangles;
+      const r = d.mesh.vertices;
+      const area = (q: Float64Array, e: number) => (q[2 * t[e + 1]] - q[2 * t[e]]) * (q[2 * t[e + 2] + 1] - q[2 * t[e] + 1]) - (q[2 * t[e + 1] + 1] - q[2 * t[e] + 1]) * (q[2 * t[e + 2]] - q[2 * t[e]]);
+      let n = 0;
+      for (let e = 0; e < t.length; e += 3) if (!(Math.sign(area(r, e)) * area(p, e) > 0)) n++;
+      return n;
+    };
+    const [before, after] = [folded(alone), folded(shown)];
+    console.log(`cross, right arm tip dragged across the body under two pins: ARAP alone folds ${before} triangles, the editor shows ${after}`);
+    expect(before).toBeGreaterThan(0);
+    expect(after).toBeLessThan(before);
+    for (const v of pins) expect(Math.hypot(shown[2 * v] - alone[2 * v], shown[2 * v + 1] - alone[2 * v + 1])).toBeLessThan(1e-6);
+  });
+});

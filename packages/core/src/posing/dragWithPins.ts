@@ -3,10 +3,12 @@ import { precomputeArap } from '../arap/precomputeArap.ts';
 import { solveArap } from '../arap/solveArap.ts';
 import { HoneError } from '../errors.ts';
 import { nearestVertex } from '../math/nearestVertex.ts';
+import { precomputeUntangling, untangleTriangles } from '../skin/untangleTriangles.ts';
 
 /**
  * ARAP manipulation (Igarashi et al. 2005) on a mesh: vertices nearest the pins stay; the vertex nearest
- * (x, y) is dragged to (targetX, targetY). All coordinates in image pixels.
+ * (x, y) is dragged to (targetX, targetY); triangles ARAP folds are then unfolded where moving the other
+ * vertices can (`untangleTriangles`; the pins and the dragged vertex stay). All coordinates in image pixels.
  * @param mesh The mesh to deform (usually the refined deformation mesh).
  * @param pins `[x0, y0, ...]` pin positions; each snaps to its nearest vertex.
  * @returns The deformed vertices `[x0, y0, ...]` and the vertex ids used as handles (pins, then the dragged one).
@@ -29,5 +31,8 @@ export function dragWithPins(mesh: TriMesh, pins: Float64Array, x: number, y: nu
   targets[2 * handles.length - 2] = targetX;
   targets[2 * handles.length - 1] = targetY;
   const vertices = solveArap(precomputeArap(mesh, Int32Array.from(handles)), targets);
+  const movable = new Uint8Array(mesh.vertices.length >> 1).fill(1);
+  for (const v of handles) movable[v] = 0;
+  untangleTriangles(precomputeUntangling(mesh.triangles, mesh.vertices, movable), vertices);
   return { vertices, handles: Int32Array.from(handles) };
 }

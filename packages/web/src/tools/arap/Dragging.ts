@@ -1,6 +1,7 @@
 import { precomputeArap } from '../../../../core/src/arap/precomputeArap.ts';
 import { solveArap } from '../../../../core/src/arap/solveArap.ts';
 import type { ArapPrecomputation } from '../../../../core/src/arap/ArapPrecomputation.ts';
+import { precomputeUntangling, untangleTriangles } from '../../../../core/src/skin/untangleTriangles.ts';
 import type { ImagePoint, ToolContext, ToolState } from '../ToolState.ts';
 import { arapIdle } from './Idle.ts';
 
@@ -10,7 +11,8 @@ const clickTravel = 3;
 /**
  * ARAP tool, pressed on a vertex: the system for the pins plus this handle is built and factored now (core's
  * `precomputeArap`, on the shape as shown, which is ARAP's rest); every move then solves one frame
- * (`solveArap`), the pins held where they are shown and the handle at the pointer. Release commits the shape.
+ * (`solveArap`), the pins held where they are shown and the handle at the pointer, and unfolds what it folded
+ * where the other vertices can (`untangleTriangles`, orientations from the mesh at rest). Release commits the shape.
  */
 export function pressing(ctx: ToolContext, handle: number, start: ImagePoint): ToolState {
   const d = ctx.deformation();
@@ -25,6 +27,9 @@ export function pressing(ctx: ToolContext, handle: number, start: ImagePoint): T
   } catch (e) {
     ctx.notify(`ARAP cannot hold these pins: ${(e as Error).message}`);
   }
+  const movable = new Uint8Array(rest.length >> 1).fill(1);
+  for (const v of pins) movable[v] = 0;
+  const untangling = precomputeUntangling(d.mesh.triangles, d.mesh.vertices, movable);
   const targets = new Float64Array(2 * pins.length);
   for (let k = 0; k < pins.length; k++) {
     targets[2 * k] = rest[2 * pins[k]];
@@ -39,6 +44,7 @@ export function pressing(ctx: ToolContext, handle: number, start: ImagePoint): T
     targets[last] = p.x + offset.x;
     targets[last + 1] = p.y + offset.y;
     shape = solveArap(pre, targets, shape ?? undefined);
+    untangleTriangles(untangling, shape);
     c.setDraft({ type: 'arap', shape });
   };
   const state: ToolState = {
