@@ -2,6 +2,7 @@ import { beforeEach, describe, expect, it } from 'vitest';
 import { Editor } from '../src/editor/Editor.ts';
 import type { ArapCommand, IKCommand } from '../src/model/types.ts';
 import { crossStroke, strokePipeline } from './helpers/strokePipeline.ts';
+import { foldedTriangles } from '../../core/src/export/foldedTriangles.ts';
 
 const flush = () => new Promise((r) => setTimeout(r, 0));
 
@@ -256,14 +257,7 @@ describe('an ARAP drag that folds the mesh (the cross)', () => {
     pins.forEach((v, k) => targets.set([rest[2 * v], rest[2 * v + 1]], 2 * k));
     targets.set([to.x + rest[2 * handle] - from.x, to.y + rest[2 * handle + 1] - from.y], targets.length - 2);
     const alone = solveArap(precomputeArap({ vertices: rest, triangles: d.mesh.triangles, neighbors: d.mesh.neighbors }, Int32Array.from(pins)), targets);
-    const folded = (p: Float64Array) => {
-      const t = d.mesh.triangles;
-      const r = d.mesh.vertices;
-      const area = (q: Float64Array, e: number) => (q[2 * t[e + 1]] - q[2 * t[e]]) * (q[2 * t[e + 2] + 1] - q[2 * t[e] + 1]) - (q[2 * t[e + 1] + 1] - q[2 * t[e] + 1]) * (q[2 * t[e + 2]] - q[2 * t[e]]);
-      let n = 0;
-      for (let e = 0; e < t.length; e += 3) if (!(Math.sign(area(r, e)) * area(p, e) > 0)) n++;
-      return n;
-    };
+    const folded = (p: Float64Array) => foldedTriangles(d.mesh, p, Number.MIN_VALUE);
     const [before, after] = [folded(alone), folded(shown)];
     console.log(`cross, right arm tip dragged across the body under two pins: ARAP alone folds ${before} triangles, the editor shows ${after}`);
     expect(before).toBeGreaterThan(0);

@@ -4,16 +4,12 @@ import { starMesh } from '../arap/meshes.ts';
 import { precomputeArap } from '../../src/arap/precomputeArap.ts';
 import { solveArap } from '../../src/arap/solveArap.ts';
 import { dragWithPins } from '../../src/posing/dragWithPins.ts';
+import { foldedTriangles } from '../../src/export/foldedTriangles.ts';
 
 const mesh = starMesh(3000);
 
-function foldedCount(p: Float64Array): number {
-  const { triangles: T, vertices: R } = mesh;
-  const area = (q: Float64Array, t: number) => (q[2 * T[t + 1]] - q[2 * T[t]]) * (q[2 * T[t + 2] + 1] - q[2 * T[t] + 1]) - (q[2 * T[t + 1] + 1] - q[2 * T[t] + 1]) * (q[2 * T[t + 2]] - q[2 * T[t]]);
-  let count = 0;
-  for (let t = 0; t < T.length; t += 3) if (!(Math.sign(area(R, t)) * area(p, t) > 0)) count++;
-  return count;
-}
+/** Triangles whose area changed sign or vanished (`foldedTriangles` with no crushing allowance). */
+const foldedCount = (p: Float64Array) => foldedTriangles(mesh, p, Number.MIN_VALUE);
 
 /** ARAP alone for the same handles and targets. */
 function arapAlone(handles: Int32Array, tx: number, ty: number): Float64Array {

@@ -4,6 +4,7 @@ import fc from 'fast-check';
 import { precomputeUntangling, untangleTriangles } from '../../src/skin/untangleTriangles.ts';
 import { vertexCorners } from '../../src/math/vertexCorners.ts';
 import { HoneError } from '../../src/errors.ts';
+import { foldedTriangles } from '../../src/export/foldedTriangles.ts';
 
 /** A square grid of n × n cells of `size` px, each cut into two triangles; vertex (i, j) is j·(n + 1) + i. */
 function grid(n: number, size: number) {
@@ -19,15 +20,8 @@ function grid(n: number, size: number) {
   return { vertices, triangles: Uint32Array.from(triangles) };
 }
 
-function foldedCount(triangles: Uint32Array, rest: Float64Array, p: Float64Array): number {
-  const area = (q: Float64Array, t: number) => {
-    const [a, b, c] = [triangles[t], triangles[t + 1], triangles[t + 2]];
-    return (q[2 * b] - q[2 * a]) * (q[2 * c + 1] - q[2 * a + 1]) - (q[2 * b + 1] - q[2 * a + 1]) * (q[2 * c] - q[2 * a]);
-  };
-  let count = 0;
-  for (let t = 0; t < triangles.length; t += 3) if (!(Math.sign(area(rest, t)) * area(p, t) > 0)) count++;
-  return count;
-}
+/** Triangles whose area changed sign or vanished (`foldedTriangles` with no crushing allowance). */
+const foldedCount = (triangles: Uint32Array, rest: Float64Array, p: Float64Array) => foldedTriangles({ vertices: rest, triangles, neighbors: new Int32Array(0) }, p, Number.MIN_VALUE);
 
 describe('vertexCorners', () => {
   it('lists each vertex\'s triangle slots, every slot once', () => {
