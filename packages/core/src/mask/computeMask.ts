@@ -25,8 +25,10 @@ export interface MaskOptions {
    * - else `'background'` on a two-colour checkerboard behind the character (a sprite saved with its
    *   editor's transparency pattern; `checkerBackground`): what is joined to the border in either colour;
    * - else `'ink'` when the border looks like photographed paper: its colours vary (median
-   *   |ΔR| + |ΔG| + |ΔB| from the border's median colour above `paperSpread`), or vary a little (at least 2)
-   *   everywhere (under half of the border within 2 of that colour: the faint grain of a dim photo);
+   *   |ΔR| + |ΔG| + |ΔB| from the border's colour above `paperSpread`, 4 × that on a picture under 160 px a side,
+   *   unless its stretches clear of the character are flat: 60 % of them within 2 of that colour),
+   *   or vary a little (at least 2) everywhere (under half of the border within 2 of that colour: the faint grain
+   *   of a dim photo; not tested under 160 px a side);
    * - `'background'` on a linear colour ramp instead when the border follows one to within 2 levels nearly
    *   everywhere (a sprite saved on a digital gradient, `fitBorderGradient`), before the test for paper;
    * - else `'background'` on the flat border colour, switching to `'ink'` when what differs from it
@@ -90,9 +92,9 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
   }
   checkOptions(options);
   const method = options.method ?? 'auto';
-  const border = estimateBorderColour(picture);
+  const measured = estimateBorderColour(picture);
   // A sprite's border is transparent: the quick check settles most alpha pictures at once.
-  if (method === 'alpha' || (method === 'auto' && border.transparent > 0)) return fromAlpha(picture, options);
+  if (method === 'alpha' || (method === 'auto' && measured.transparent > 0)) return fromAlpha(picture, options);
   if (method === 'auto') {
     // A checkerboard baked in behind a sprite: its two colours are the background.
     const checker = checkerBackground(picture, options.tolerance ?? 30);
@@ -100,12 +102,19 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
   }
   // A digital gradient behind a sprite (a sky): the border follows a linear ramp to within 2 levels nearly
   // everywhere. What differs from the ramp is the character, as on a flat colour.
-  const ramp = method !== 'ink' && border.spread >= 2 ? fitBorderGradient(picture) : null;
+  const ramp = method !== 'ink' && measured.spread >= 2 ? fitBorderGradient(picture) : null;
   const gradient = ramp && ramp.flat >= RAMP_FLAT ? ramp : null;
+  // No ramp: a character covering most of the border leaves its commonest colour the background's.
+  const border = !gradient && measured.commonest ? measured.commonest : measured;
   // Paper: a border that varies (the grain and light of a photo). A dim photo's grain is faint (char3 at 0.4 of its
   // brightness: spread 4), but it is everywhere, where a flat colour, even saved as JPEG, repeats exactly.
-  const grainy = border.spread >= 2 && border.flat < 0.5;
-  const paper = method === 'auto' && !gradient && (border.spread > (options.paperSpread ?? 6) || grainy);
+  // A small picture (a sprite cropped tight) is held to more (see SMALL).
+  const small = Math.max(width, height) < SMALL;
+  const grainy = border.spread >= 2 && border.flat < 0.5 && !small;
+  // A border whose clear stretches are flat is a digital colour, however much JPEG rings round the character
+  // (bunny1_stand on blue, JPEG 75: spread 8, 84 % flat; photographed paper is at most 35 % flat, dimmed or not).
+  const digital = border.flat >= DIGITAL_FLAT;
+  const paper = method === 'auto' && !gradient && ((border.spread > (small ? SMALL_PAPER : 1) * (options.paperSpread ?? 6) && !digital) || grainy);
   if (method === 'ink' || paper) {
     if (paper && hasTransparency(picture)) return fromAlpha(picture, options);
     return finish(picture, ink(picture, options), 'ink', options);
@@ -127,6 +136,18 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
   if (sheet) return finish(picture, ink(picture, options, sheet), 'ink', options);
   return check(picture, fg, kept.area, 'background', options, kept.pieceRuns);
 }
+
+/**
+ * Pictures smaller than this on their larger side (pixels) are not tested for a dim photo's faint grain, and read as
+ * paper only at `SMALL_PAPER` times the paper spread: a sprite cropped tight leaves little border clear of its JPEG
+ * ringing (mouse_walk, 58×35, JPEG 90 on white: spread 3, flat 0.36; ladyBug_walk, 61×34, JPEG 90 on #f4f4f4:
+ * spread 9), nobody photographs a drawing that small, and a small drawing on flat paper still reaches `'ink'`
+ * through the outline test.
+ */
+const SMALL = 160;
+const SMALL_PAPER = 4;
+/** `BorderColour.flat` from which a varying border is a digital colour that a JPEG rang round, not paper. */
+const DIGITAL_FLAT = 0.6;
 
 const numericOptions = ['minPieceArea', 'speckFraction', 'minArea', 'tolerance', 'paperSpread', 'inkContrast', 'inkWindow', 'closeRadius', 'grow'] as const;
 

@@ -17,6 +17,11 @@ export interface BorderColour {
    * photographed paper, however dim (its grain is everywhere).
    */
   readonly flat: number;
+  /**
+   * When under half the border lies near the median colour: the same figures for the border's commonest colour,
+   * the spread over the border pixels near it (`computeMask` uses them on a border that is no colour ramp).
+   */
+  readonly commonest?: Omit<BorderColour, 'commonest'>;
 }
 
 /**
@@ -45,8 +50,56 @@ export function estimateBorderColour(picture: Picture): BorderColour {
   const b = histogramMedian(hb);
   const hd = new Uint32Array(766);
   for (let k = 0; k < 3 * ring.length; k += 3) hd[Math.abs(rgb[k] - r) + Math.abs(rgb[k + 1] - g) + Math.abs(rgb[k + 2] - b)]++;
-  return { r, g, b, spread: histogramMedian(hd), transparent, flat: flatShare(picture, r, g, b) };
+  const median = { r, g, b, spread: histogramMedian(hd), transparent, flat: flatShare(picture, r, g, b) };
+  // A character covering about half the border or more (a small sprite cropped tight) pulls each channel's median
+  // off the background: the border's commonest colour is then offered too, its spread taken over the border pixels
+  // near it (ladyBug_walk, 61×34, saved as JPEG 90 on white: the medians give (251, 249, 230), 34 from white).
+  const near = nearShare(rgb, r, g, b);
+  if (near >= 0.5) return median;
+  const [cr, cg, cb] = commonestColour(rgb);
+  // The background holds much of the border still; on a gradient of paper no colour does (a photo of blank paper).
+  if (!(nearShare(rgb, cr, cg, cb) >= COMMONEST_SHARE)) return median;
+  hd.fill(0);
+  for (let k = 0; k < 3 * ring.length; k += 3) {
+    const d = Math.abs(rgb[k] - cr) + Math.abs(rgb[k + 1] - cg) + Math.abs(rgb[k + 2] - cb);
+    if (d <= NEAR) hd[d]++;
+  }
+  return { ...median, commonest: { r: cr, g: cg, b: cb, spread: histogramMedian(hd), transparent, flat: flatShare(picture, cr, cg, cb) } };
 }
+
+/** The share of the ring's colours (`[r, g, b, ...]`) within `NEAR` of (r, g, b). */
+function nearShare(rgb: Uint8Array, r: number, g: number, b: number): number {
+  let count = 0;
+  for (let k = 0; k < rgb.length; k += 3) if (Math.abs(rgb[k] - r) + Math.abs(rgb[k + 1] - g) + Math.abs(rgb[k + 2] - b) <= NEAR) count++;
+  return count / Math.max(1, rgb.length / 3);
+}
+
+/**
+ * The ring's commonest colour: the fullest cell of a 16-level-per-channel histogram, refined to the per-channel
+ * medians of the ring's colours within `NEAR` of that cell's centre.
+ */
+function commonestColour(rgb: Uint8Array): [number, number, number] {
+  const cells = new Uint32Array(16 * 16 * 16);
+  let best = 0;
+  for (let k = 0; k < rgb.length; k += 3) {
+    const cell = ((rgb[k] >> 4) << 8) | ((rgb[k + 1] >> 4) << 4) | (rgb[k + 2] >> 4);
+    if (++cells[cell] > cells[best]) best = cell;
+  }
+  const [cr, cg, cb] = [((best >> 8) << 4) + 8, (((best >> 4) & 15) << 4) + 8, ((best & 15) << 4) + 8];
+  const hr = new Uint32Array(256);
+  const hg = new Uint32Array(256);
+  const hb = new Uint32Array(256);
+  for (let k = 0; k < rgb.length; k += 3) {
+    if (Math.abs(rgb[k] - cr) + Math.abs(rgb[k + 1] - cg) + Math.abs(rgb[k + 2] - cb) > NEAR) continue;
+    hr[rgb[k]]++;
+    hg[rgb[k + 1]]++;
+    hb[rgb[k + 2]]++;
+  }
+  return [histogramMedian(hr), histogramMedian(hg), histogramMedian(hb)];
+}
+
+/** The least share of the border near its commonest colour for that colour to be offered as the background's. */
+const COMMONEST_SHARE = 0.4;
 
 /** Border pixels within this many pixels (along their side) of a character's pixel are left out of `flat`. */
 const CLEAR = 8;

@@ -145,6 +145,35 @@ describe('computeMask on the drawings photographed darker (metamorphic)', () => 
   });
 });
 
+describe('computeMask on sprites saved as JPEG', () => {
+  // Counterexample met: ladyBug_walk (61×34) covers most of its border, so saved as JPEG on white the channels'
+  // medians gave an off-white 34 from white and it was read as paper (IoU 0.32); mouse_walk (58×35) at JPEG 90 on
+  // white was read as a dim photo's grain (IoU 0.44). Now the border's commonest colour stands in, and small
+  // pictures are held to more before they are paper.
+  it('finds every sprite saved as JPEG on white, near-white or black on that colour, small ones cropped tight too', async () => {
+    const low: string[] = [];
+    const wrong: string[] = [];
+    // (Other flat colours are tested above; on a colour of its own, a sprite cannot be told from it: mouse_walk on
+    // grey. Still missed: ladyBug_walk on saturated blue at JPEG 75, whose ringing is 106 from the blue.)
+    for (const colour of ['#ffffff', '#f4f4f4', '#000000']) {
+      for (const quality of [95, 75]) {
+        for (const name of kenneyNames) {
+          const jpeg = await sharp(kenneyPath(name)).flatten({ background: colour }).jpeg({ quality }).toBuffer();
+          const { data, info } = await sharp(jpeg).ensureAlpha().raw().toBuffer({ resolveWithObject: true });
+          const { mask, method } = computeMask({ width: info.width, height: info.height, data: new Uint8Array(data) });
+          if (method !== 'background') wrong.push(`${name} on ${colour}, JPEG ${quality}: ${method}`);
+          const score = iou(mask.data, alphaReference(await loadPicture(kenneyPath(name))));
+          // flyMan's wings and spikeMan's spikes are nearly the background's colour on white and near-white.
+          if (score < 0.9) low.push(`${name} on ${colour} ${score.toFixed(2)}`);
+        }
+      }
+    }
+    console.log(`sprites as JPEG on white, near-white, black: ${wrong.length} read as something else (${wrong.join(', ')}); IoU under 0.9: ${low.join(', ')}`);
+    expect(wrong).toEqual([]);
+    expect(low.every((l) => /^(flyMan_stand on #ffffff|flyMan_stand on #f4f4f4|spikeMan_walk1 on #f4f4f4)/.test(l)), low.join(', ')).toBe(true);
+  });
+});
+
 describe('computeMask on the kenney sprites (alpha)', () => {
   it.each(kenneyNames)('%s gives one piece matching alpha > 127', async (name) => {
     const picture = await loadPicture(kenneyPath(name));
