@@ -30,8 +30,9 @@ export interface SeamBandOptions {
  * fewer triangles fold where a limb turned about a pivot deep in the body presses into it (single bones at ±45°
  * and ±90° on the shared characters, ARAP alone before `untangleTriangles`: 3,316 folded at 0.5 and 0.5, 1,260 at 1
  * and 1); but a hand wholly in a band lags its bone (up to 56 % of its travel at 1 and 1). With 1 and 0.5:
- * 1,376 folded (202 untangled), ends lag 0.7 % of their travel on the mean, 14 % at most (spikeMan's foot, 7 px). Seams between parts that are not parent and child (a
- * hand touching a leg) take the narrower reach of the two bones.
+ * 1,376 folded (203 untangled), ends lag 0.7 % of their travel on the mean, 14 % at most (spikeMan's foot,
+ * 7 px). Seams between parts that are not parent and child (a hand touching a leg) take the narrower reach of
+ * the two bones.
  * @param mesh The deformation mesh (image pixels): vertices `[x0, y0, ...]`, triangles 3 ids each.
  * @param labels Per vertex, its bone id or -1 (the root's own part), e.g. `labelSkinParts`.
  * @param hierarchy The bone hierarchy the labels refer to.

@@ -38,7 +38,7 @@ export interface JointedSkin {
  * is one `solveArap` (two back-substitutions), then `untangleTriangles` on the band vertices: ARAP does not
  * guarantee against folds, and where a limb turned about a pivot deep in the body presses into it, band triangles
  * fold. Over every single-bone turn by ±45° and ±90° of the shared characters: 1,376 folded triangles from ARAP,
- * 202 once untangled, against the rigid parts' 5,634; the smooth skin folds none but carries 19 of the 63 limb
+ * 203 once untangled, against the rigid parts' 5,634; the smooth skin folds none but carries 19 of the 63 limb
  * ends with its bone, this skin all 63.
  * @param mesh The deformation mesh (`refineMesh` of `cdt`), image pixels.
  * @param cdt The contour CDT the skeleton was built on.

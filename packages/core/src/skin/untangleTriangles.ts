@@ -15,8 +15,23 @@ export interface Untangling {
   readonly floor: Float64Array;
   /** Scratch: the vertices to move in a sweep. */
   readonly queue: Int32Array;
-  /** Scratch: per vertex, the sweep that queued it last. */
+  /** Scratch: per vertex, the sweep that queued it last (-1 between calls). */
   readonly queuedIn: Int32Array;
+  /** Scratch for moving one vertex: its constraint rows (see `Rows`), sized for the vertex with most triangles. */
+  readonly rows: Rows;
+}
+
+/**
+ * One vertex's constraints while it is moved: per incident triangle k, its doubled area at v = (x, y) is
+ * `gx[k]·x + gy[k]·y − gh[k]` and its floor `gf[k]`; then 4 box rows for the max-min programme; `chosen` is the
+ * point picked.
+ */
+interface Rows {
+  readonly gx: Float64Array;
+  readonly gy: Float64Array;
+  readonly gh: Float64Array;
+  readonly gf: Float64Array;
+  readonly chosen: Float64Array;
 }
 
 /**
@@ -41,7 +56,12 @@ export function precomputeUntangling(triangles: Uint32Array, rest: Float64Array,
     orientation[t] = area < 0 ? -1 : 1;
     floor[t] = minimumShare * Math.abs(area);
   }
-  return { triangles, corners: vertexCorners(triangles, vertexCount), movable, orientation, floor, queue: new Int32Array(vertexCount), queuedIn: new Int32Array(vertexCount).fill(-1) };
+  const corners = vertexCorners(triangles, vertexCount);
+  let most = 0;
+  for (let v = 0; v < vertexCount; v++) most = Math.max(most, corners.starts[v + 1] - corners.starts[v]);
+  const size = most + 4;
+  const rows = { gx: new Float64Array(size), gy: new Float64Array(size), gh: new Float64Array(size), gf: new Float64Array(size), chosen: new Float64Array(2) };
+  return { triangles, corners, movable, orientation, floor, queue: new Int32Array(vertexCount), queuedIn: new Int32Array(vertexCount).fill(-1), rows };
 }
 
 /**
@@ -63,6 +83,7 @@ export function precomputeUntangling(triangles: Uint32Array, rest: Float64Array,
 export function untangleTriangles(untangling: Untangling, posed: Float64Array, maxSweeps = 8): number {
   const { triangles, orientation, movable, queue, queuedIn } = untangling;
   let folded = 0;
+  let touched = false;
   for (let sweep = 0; ; sweep++) {
     let queued = 0;
     folded = 0;
@@ -77,12 +98,13 @@ export function untangleTriangles(untangling: Untangling, posed: Float64Array, m
         }
       }
     }
+    touched ||= queued > 0;
     if (folded === 0 || queued === 0 || sweep === maxSweeps) break;
     let moved = 0;
     for (let q = 0; q < queued; q++) if (relocate(untangling, posed, queue[q])) moved++;
     if (moved === 0) break;
   }
-  queuedIn.fill(-1);
+  if (touched) queuedIn.fill(-1);
   return folded;
 }
 
@@ -91,29 +113,15 @@ function doubledArea(p: Float64Array, a: number, b: number, c: number): number {
   return (p[2 * b] - p[2 * a]) * (p[2 * c + 1] - p[2 * a + 1]) - (p[2 * b + 1] - p[2 * a + 1]) * (p[2 * c] - p[2 * a]);
 }
 
-// Per incident triangle of the vertex being moved, its doubled area as gx·x + gy·y − gh at v = (x, y), and its
-// floor; then the max-min programme's box rows. Reused: a vertex has a handful of triangles.
-let gx = new Float64Array(32);
-let gy = new Float64Array(32);
-let gh = new Float64Array(32);
-let gf = new Float64Array(32);
-/** The point chosen by `nearestFeasible` or `fairestPoint`. */
-const chosen = new Float64Array(2);
-
 /**
  * Moves v to the nearest point where each triangle around it keeps its floor area, or, when there is none (the
  * ring around v is itself tangled), to `fairestPoint`. Returns whether it moved.
  */
 function relocate(untangling: Untangling, posed: Float64Array, v: number): boolean {
-  const { triangles, corners, orientation, floor } = untangling;
+  const { triangles, corners, orientation, floor, rows } = untangling;
+  const { gx, gy, gh, gf, chosen } = rows;
   const first = corners.starts[v];
   const count = corners.starts[v + 1] - first;
-  if (count + 4 > gx.length) {
-    gx = new Float64Array(2 * count + 8);
-    gy = new Float64Array(2 * count + 8);
-    gh = new Float64Array(2 * count + 8);
-    gf = new Float64Array(2 * count + 8);
-  }
   const px = posed[2 * v];
   const py = posed[2 * v + 1];
   let radius = 0;
@@ -134,7 +142,7 @@ function relocate(untangling: Untangling, posed: Float64Array, v: number): boole
     gf[k] = floor[base / 3];
     radius = Math.max(radius, Math.abs(ax - px), Math.abs(ay - py), Math.abs(bx - px), Math.abs(by - py));
   }
-  if (!nearestFeasible(count, px, py) && !fairestPoint(count, px, py, radius)) return false;
+  if (!nearestFeasible(rows, count, px, py) && !fairestPoint(rows, count, px, py, radius)) return false;
   if (chosen[0] === px && chosen[1] === py) return false;
   posed[2 * v] = chosen[0];
   posed[2 * v + 1] = chosen[1];
@@ -142,19 +150,20 @@ function relocate(untangling: Untangling, posed: Float64Array, v: number): boole
 }
 
 /** Whether (x, y) gives every incident triangle its floor area (up to rounding). */
-function meetsFloors(count: number, x: number, y: number): boolean {
+function meetsFloors({ gx, gy, gh, gf }: Rows, count: number, x: number, y: number): boolean {
   for (let k = 0; k < count; k++) if (gx[k] * x + gy[k] * y - gh[k] < gf[k] * (1 - 1e-9)) return false;
   return true;
 }
 
 /**
- * Writes into `chosen` the point nearest (px, py) where every incident triangle keeps its floor area (the
+ * Writes into `rows.chosen` the point nearest (px, py) where every incident triangle keeps its floor area (the
  * vertex's kernel shrunk by the floors: an intersection of half-planes), and returns whether there is one. The
  * nearest point of a convex region to a point outside it lies on an edge (a projection onto one line) or at a
  * corner (two lines' crossing), so those are the candidates.
  */
-function nearestFeasible(count: number, px: number, py: number): boolean {
-  if (meetsFloors(count, px, py)) {
+function nearestFeasible(rows: Rows, count: number, px: number, py: number): boolean {
+  const { gx, gy, gh, gf, chosen } = rows;
+  if (meetsFloors(rows, count, px, py)) {
     chosen[0] = px;
     chosen[1] = py;
     return true;
@@ -167,7 +176,7 @@ function nearestFeasible(count: number, px: number, py: number): boolean {
     const x = px + (gap / length2) * gx[i];
     const y = py + (gap / length2) * gy[i];
     const d = (x - px) ** 2 + (y - py) ** 2;
-    if (d < bestDistance && meetsFloors(count, x, y)) {
+    if (d < bestDistance && meetsFloors(rows, count, x, y)) {
       bestDistance = d;
       chosen[0] = x;
       chosen[1] = y;
@@ -182,7 +191,7 @@ function nearestFeasible(count: number, px: number, py: number): boolean {
       const x = (hi * gy[j] - gy[i] * hj) / det;
       const y = (gx[i] * hj - hi * gx[j]) / det;
       const d = (x - px) ** 2 + (y - py) ** 2;
-      if (d < bestDistance && meetsFloors(count, x, y)) {
+      if (d < bestDistance && meetsFloors(rows, count, x, y)) {
         bestDistance = d;
         chosen[0] = x;
         chosen[1] = y;
@@ -193,7 +202,7 @@ function nearestFeasible(count: number, px: number, py: number): boolean {
 }
 
 /** How many incident triangles (x, y) leaves folded, and the least of their areas relative to their floors. */
-function foldsAt(count: number, x: number, y: number): { folded: number; least: number } {
+function foldsAt({ gx, gy, gh, gf }: Rows, count: number, x: number, y: number): { folded: number; least: number } {
   let folded = 0;
   let least = Infinity;
   for (let k = 0; k < count; k++) {
@@ -205,13 +214,14 @@ function foldsAt(count: number, x: number, y: number): { folded: number; least: 
 }
 
 /**
- * Where the shrunk kernel is empty: writes into `chosen` the point within `radius` (a box) of v that folds the
+ * Where the shrunk kernel is empty: writes into `rows.chosen` the point within `radius` (a box) of v that folds the
  * fewest of its triangles and, among those, maximises the least of their areas relative to their floors (the
  * max-min untangling of Freitag & Plassmann); returns false when it folds no fewer than v's own position. A
  * linear programme in (x, y, s), solved by trying every corner of its constraints (three made equalities):
  * a vertex has a handful of triangles, so that is a few hundred 3×3 solves.
  */
-function fairestPoint(count: number, px: number, py: number, radius: number): boolean {
+function fairestPoint(rows: Rows, count: number, px: number, py: number, radius: number): boolean {
+  const { gx, gy, gh, gf, chosen } = rows;
   if (radius === 0) return false;
   // Rows a·x + b·y − c·s ≥ d: each triangle's area ≥ s·floor, then the box |x − px|, |y − py| ≤ radius (c = 0).
   const total = count + 4;
@@ -220,7 +230,7 @@ function fairestPoint(count: number, px: number, py: number, radius: number): bo
   gy.set([0, 0, 1, -1], count);
   gf.set([0, 0, 0, 0], count);
   gh.set([px - radius, -px - radius, py - radius, -py - radius], count);
-  const now = foldsAt(count, px, py);
+  const now = foldsAt(rows, count, px, py);
   let bestFolded = now.folded;
   let bestLeast = -Infinity;
   const slack = radius * (1 + 1e-9);
@@ -240,7 +250,7 @@ function fairestPoint(count: number, px: number, py: number, radius: number): bo
         const x = (-gh[k] * ys + gy[k] * hs + gf[k] * yh) / det;
         const y = (-gx[k] * hs + gh[k] * xs - gf[k] * xh) / det;
         if (!(Math.abs(x - px) <= slack && Math.abs(y - py) <= slack)) continue;
-        const { folded, least } = foldsAt(count, x, y);
+        const { folded, least } = foldsAt(rows, count, x, y);
         if (folded < bestFolded || (folded === bestFolded && folded < now.folded && least > bestLeast)) {
           bestFolded = folded;
           bestLeast = least;

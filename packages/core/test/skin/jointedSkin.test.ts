@@ -147,7 +147,7 @@ describe('jointed skin on every shared character', () => {
       lines.push(`${c.name} ${own}/${ownRigid}`);
     }
     console.log(`single bones at ±45° and ±90°: folded triangles, jointed / rigid: ${jointedFolds} / ${rigidFolds} (${lines.join(', ')}); limb ends (hand, foot, head) taking 90 % of a 90° turn of their limb's first bone: jointed ${followed} of ${limbs}, smooth ${smoothFollowed}`);
-    // Measured: 63 of 63 (smooth 19); folds 202 against 5,634 (1,376 before the untangling).
+    // Measured: 63 of 63 (smooth 19); folds 203 against 5,634 (1,376 before the untangling).
     expect(followed).toBe(limbs);
     expect(jointedFolds).toBeLessThan(rigidFolds / 15);
   });
@@ -181,7 +181,7 @@ describe('jointed skin on every shared character', () => {
       }
     }
     console.log(`every limb at ±90°: ${turns} turns; ARAP alone folds ${arapFolds} triangles in ${arapTurns} turns, untangled ${untangledFolds} in ${untangledTurns}`);
-    // Measured: 595 in 102 of 126 turns, then 78 in 26.
+    // Measured: 595 in 102 of 126 turns, then 79 in 26.
     expect(untangledFolds).toBeLessThan(arapFolds / 5);
     expect(untangledTurns).toBeLessThan(arapTurns / 3);
   });
