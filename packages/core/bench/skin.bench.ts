@@ -1,4 +1,4 @@
-// Bench: linear blend skinning at 20k vertices and skinning-weight computation at 5k, on char1; the jointed skin's
+// Bench: skinning at 20k vertices (by angle, as the smooth skin does, and as plain linear blend skinning) and skinning-weight computation at 5k, on char1; the jointed skin's
 // precomputation (labels, bands, ARAP factorisation) and frame (poseSkeleton + poseJointedSkin) at 2.5k (the editor's
 // mesh), 5k and 20k, with LBS on the same mesh in the same run as the baseline of its frame ratio.
 // Run: npx tsx packages/core/bench/skin.bench.ts  (prints JSON; milliseconds, medians)
@@ -55,15 +55,20 @@ const weights = computeSkinWeights(large.mesh, rig.mesh, rig.skeleton, hierarchy
 const angles = new Float64Array(hierarchy.boneHead.length);
 const posed = { joints: new Float64Array(rig.skeleton.joints.length), transforms: new Float64Array(6 * (angles.length + 1)) };
 const out = new Float64Array(large.mesh.vertices.length);
+// The same weights as a plain linear blend of the bones' matrices (no pivots: skinVertices' LBS mode), alternated
+// frame by frame with the angle blend the smooth skin uses.
+const matrixBlend = { bonesPerVertex: weights.bonesPerVertex, bones: weights.bones, weights: weights.weights };
 const frameTimes: number[] = [];
-for (let i = 0; i < 600; i++) {
+const matrixTimes: number[] = [];
+for (let i = 0; i < 1200; i++) {
   for (let k = 0; k < angles.length; k++) angles[k] = 0.6 * Math.sin(i * 0.05 + k);
   const t = performance.now();
   poseSkeleton(hierarchy, rig.skeleton.joints, { angles }, posed);
-  skinVertices(large.mesh.vertices, weights, posed.transforms, out);
-  frameTimes.push(performance.now() - t);
+  skinVertices(large.mesh.vertices, i % 2 ? matrixBlend : weights, posed.transforms, out);
+  (i % 2 ? matrixTimes : frameTimes).push(performance.now() - t);
 }
 const warm = frameTimes.slice(100);
+const warmMatrix = matrixTimes.slice(100);
 
 /** The jointed skin on a mesh of about `target` vertices: precomputation and frame medians, and LBS's frame on the same mesh. */
 function jointedOn(target: number) {
@@ -101,7 +106,8 @@ const jointed = [2500, 5000, 20000].map(jointedOn);
 console.log(JSON.stringify({
   character: 'char1',
   bones: angles.length,
-  lbsFrame: { vertices: large.mesh.vertices.length / 2, medianMs: +median(warm).toFixed(4), p90Ms: +[...warm].sort((a, b) => a - b)[Math.floor(warm.length * 0.9)].toFixed(4), targetMs: 0.5, includes: 'poseSkeleton + skinVertices' },
+  lbsFrame: { vertices: large.mesh.vertices.length / 2, medianMs: +median(warm).toFixed(4), p90Ms: +[...warm].sort((a, b) => a - b)[Math.floor(warm.length * 0.9)].toFixed(4), targetMs: 0.5, includes: 'poseSkeleton + skinVertices', blend: 'by angle about the pivots (the smooth skin)' },
+  lbsMatrixFrame: { vertices: large.mesh.vertices.length / 2, medianMs: +median(warmMatrix).toFixed(4), p90Ms: +[...warmMatrix].sort((a, b) => a - b)[Math.floor(warmMatrix.length * 0.9)].toFixed(4), targetMs: 0.5, includes: 'poseSkeleton + skinVertices', blend: 'of the bones\' matrices, 4 slots per vertex (plain LBS), same weights' },
   skinWeights: { vertices: small.mesh.vertices.length / 2, medianMs: +median(weightTimes).toFixed(2) },
   refineMesh: { vertices: small.mesh.vertices.length / 2, medianMs: +median(refineTimes).toFixed(2) },
   jointedSkin: { note: 'precomputeJointedSkin once per rig; a frame is poseSkeleton + poseJointedSkin (one solveArap), against LBS on the same mesh', meshes: jointed },

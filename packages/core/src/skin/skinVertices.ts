@@ -31,6 +31,16 @@ export function skinVertices(rest: Float64Array, weights: SkinWeights, transform
   if (weights.pivots) return skinByAngle(rest, weights, weights.pivots, transforms, result);
   const t = transforms;
   for (let v = 0, s = 0; v < vertexCount; v++, s += 4) {
+    if (w[s + 1] === 0 && w[s + 2] === 0 && w[s + 3] === 0) {
+      // One bone (a part's core, most of a mesh): its matrix times the slot's weight, as the full blend gives.
+      const b = 6 * bones[s];
+      const w0 = w[s];
+      const x = rest[2 * v];
+      const y = rest[2 * v + 1];
+      result[2 * v] = w0 * t[b] * x + w0 * t[b + 2] * y + w0 * t[b + 4];
+      result[2 * v + 1] = w0 * t[b + 1] * x + w0 * t[b + 3] * y + w0 * t[b + 5];
+      continue;
+    }
     const b0 = 6 * bones[s];
     const b1 = 6 * bones[s + 1];
     const b2 = 6 * bones[s + 2];
