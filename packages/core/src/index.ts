@@ -53,7 +53,7 @@ export { poseSkeleton, type SkeletonPose, type PosedSkeleton } from './hierarchy
 export { turnPickedPart } from './hierarchy/turnPickedPart.ts';
 export { computeSkinWeights, type SkinWeights } from './skin/computeSkinWeights.ts';
 export { precomputeJointedSkin, precomputeJointedSkinOfParts, type JointedSkin } from './skin/precomputeJointedSkin.ts';
-export { poseJointedSkin } from './skin/poseJointedSkin.ts';
+export { poseJointedSkin, solveJointedSeams } from './skin/poseJointedSkin.ts';
 export { sculptJointedRest } from './skin/sculptJointedRest.ts';
 export { findSeamBands, type SeamBandOptions } from './skin/findSeamBands.ts';
 export { labelSkinParts } from './skin/labelSkinParts.ts';

@@ -21,22 +21,36 @@ import type { JointedSkin } from './precomputeJointedSkin.ts';
  * @example const posed = poseJointedSkin(skin, poseSkeleton(h, rig.skeleton.joints, pose).transforms)
  */
 export function poseJointedSkin(skin: JointedSkin, transforms: BoneTransforms, out?: Float64Array, sculpted?: Float64Array): Float64Array {
+  if (sculpted && sculpted.length !== skin.arap.rest.length) throw new HoneError('BAD_ARGUMENT', `sculpted rest holds ${sculpted.length / 2} points, the mesh ${skin.arap.rest.length / 2}`);
+  const result = solveJointedSeams(skin, transforms, out);
+  if (sculpted) carrySculpt(skin, transforms, sculpted, result);
+  untangleTriangles(skin.untangling, result);
+  return result;
+}
+
+/**
+ * The ARAP step of `poseJointedSkin` alone: each pinned vertex where its bone's transform takes its rest position,
+ * the seam bands solved between them, before any sculpt is carried or any fold untangled (what `sculptJointedRest`
+ * inverts against).
+ * @param skin From `precomputeJointedSkin`.
+ * @param transforms Per bone, then the root, 6 numbers each (`poseSkeleton`).
+ * @param out Optional result of the mesh's vertex length.
+ * @returns Solved vertices `[x0, y0, ...]`, image pixels.
+ * @throws HoneError `BAD_ARGUMENT` when `transforms` holds fewer than the skin's bones and root, or `out` has the wrong length.
+ * @example const solved = solveJointedSeams(skin, transforms)
+ */
+export function solveJointedSeams(skin: JointedSkin, transforms: BoneTransforms, out?: Float64Array): Float64Array {
   const { pins, labels, boneCount, targets } = skin;
   const rest = skin.arap.rest;
   if (transforms.length < 6 * (boneCount + 1)) throw new HoneError('BAD_ARGUMENT', `the skin follows ${boneCount + 1} transforms, only ${Math.floor(transforms.length / 6)} given`);
-  if (sculpted && sculpted.length !== rest.length) throw new HoneError('BAD_ARGUMENT', `sculpted rest holds ${sculpted.length / 2} points, the mesh ${rest.length / 2}`);
-  const transformOf = (v: number) => 6 * (labels[v] >= 0 ? labels[v] : boneCount);
   for (let i = 0; i < pins.length; i++) {
-    const m = transformOf(pins[i]);
+    const m = 6 * (labels[pins[i]] >= 0 ? labels[pins[i]] : boneCount);
     const x = rest[2 * pins[i]];
     const y = rest[2 * pins[i] + 1];
     targets[2 * i] = transforms[m] * x + transforms[m + 2] * y + transforms[m + 4];
     targets[2 * i + 1] = transforms[m + 1] * x + transforms[m + 3] * y + transforms[m + 5];
   }
-  const result = solveArap(skin.arap, targets, out);
-  if (sculpted) carrySculpt(skin, transforms, sculpted, result);
-  untangleTriangles(skin.untangling, result);
-  return result;
+  return solveArap(skin.arap, targets, out);
 }
 
 /** Adds to `result` each vertex's sculpt (sculpted − rest), turned and scaled by its part's transform. */

@@ -5,11 +5,10 @@ import { poseSkeleton } from '../../src/hierarchy/poseSkeleton.ts';
 import { skinVertices } from '../../src/skin/skinVertices.ts';
 import { labelBoneRegions } from '../../src/skin/labelBoneRegions.ts';
 import { precomputeJointedSkin, type JointedSkin } from '../../src/skin/precomputeJointedSkin.ts';
-import { poseJointedSkin } from '../../src/skin/poseJointedSkin.ts';
+import { poseJointedSkin, solveJointedSeams } from '../../src/skin/poseJointedSkin.ts';
 import { findSeamBands } from '../../src/skin/findSeamBands.ts';
 import { sculptJointedRest } from '../../src/skin/sculptJointedRest.ts';
 import { partWeights } from '../../src/skin/partWeights.ts';
-import { solveArap } from '../../src/arap/solveArap.ts';
 import { characterNames, loadCharacter, type Character } from './characters.ts';
 import { follow, limbBones, distanceToContour } from './follow.ts';
 
@@ -66,16 +65,7 @@ function endShare(c: Character & { jointed: JointedSkin }, k: number, posed: Flo
 }
 
 /** The skin's ARAP solve alone, before `poseJointedSkin` untangles it. */
-function arapAlone(skin: JointedSkin, transforms: Float64Array): Float64Array {
-  const rest = skin.arap.rest;
-  const targets = new Float64Array(2 * skin.pins.length);
-  skin.pins.forEach((v, i) => {
-    const m = 6 * (skin.labels[v] >= 0 ? skin.labels[v] : skin.boneCount);
-    targets[2 * i] = transforms[m] * rest[2 * v] + transforms[m + 2] * rest[2 * v + 1] + transforms[m + 4];
-    targets[2 * i + 1] = transforms[m + 1] * rest[2 * v] + transforms[m + 3] * rest[2 * v + 1] + transforms[m + 5];
-  });
-  return solveArap(skin.arap, targets);
-}
+const arapAlone = (skin: JointedSkin, transforms: Float64Array) => solveJointedSeams(skin, transforms);
 
 function turned(c: Character, k: number, angle: number) {
   const angles = new Float64Array(c.hierarchy.boneHead.length);
@@ -220,6 +210,28 @@ describe('jointed skin on every shared character', () => {
       const t1 = poseSkeleton(c.hierarchy, c.rig.skeleton.joints, { angles: later }).transforms;
       expectPinsOnBones(c.jointed, rest, t1, poseJointedSkin(c.jointed, t1, undefined, rest));
     }
+  });
+
+  // Counterexample met: once poseJointedSkin untangled its folds, sculptJointedRest still inverted against the
+  // untangled pose while the sculpt is added before untangling, so in a pose ARAP folds the edit came back moved.
+  it('an ARAP edit made in a pose whose seams ARAP folds (and the untangling unfolds) maps back exactly', () => {
+    let checked = 0;
+    for (const c of characters.values()) {
+      for (const k of limbBones(c)) {
+        const { transforms } = turned(c, k, Math.PI / 2);
+        if (invertedCount(c.mesh.triangles, arapAlone(c.jointed, transforms)) === 0) continue;
+        // The user's edit: a small smooth bulge added to what was shown, folding nothing.
+        const shown = poseJointedSkin(c.jointed, transforms);
+        const shape = shown.map((q, i) => q + (i % 2 ? 0.4 : -0.3) * Math.sin(shown[i - (i % 2)] / 40));
+        if (invertedCount(c.mesh.triangles, shape) > 0) continue;
+        const rest = sculptJointedRest(c.jointed, transforms, shape);
+        const again = poseJointedSkin(c.jointed, transforms, undefined, rest);
+        for (let i = 0; i < shape.length; i++) expect(Math.abs(again[i] - shape[i]), `${c.name} bone ${k} ${i}`).toBeLessThan(1e-6);
+        checked++;
+      }
+    }
+    console.log(`edits kept in ${checked} limb turns whose seams ARAP folds`);
+    expect(checked).toBeGreaterThan(10);
   });
 
   it('is invariant under turning the whole figure: the root turned with every pin gives the rest shape turned', () => {
