@@ -13,6 +13,7 @@ import { findPaper } from './findPaper.ts';
 import { keepLargestPiece, type KeptPiece } from './keepLargestPiece.ts';
 import { labelComponents } from './labelComponents.ts';
 import { maskOfLargestPiece, type LargestPiece } from './maskOfLargestPiece.ts';
+import { medianStrokeWidth } from './medianStrokeWidth.ts';
 import { dropSpecks } from './dropSpecks.ts';
 import type { RunList } from './pushRun.ts';
 
@@ -134,6 +135,7 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
   if (method === 'auto' && isOutline(fg, width, height, kept)) return finish(picture, ink(picture, options), 'ink', options);
   const sheet = method === 'auto' ? sheetOf(picture, kept) : null;
   if (sheet) return finish(picture, ink(picture, options, sheet), 'ink', options);
+  if (method === 'auto' && !small && isDrawingOnClippedPaper(picture, border, kept)) return finish(picture, ink(picture, options), 'ink', options);
   return check(picture, fg, kept.area, 'background', options, kept.pieceRuns);
 }
 
@@ -253,6 +255,29 @@ function sheetOf(picture: Picture, piece: LargestPiece): FoundPaper | null {
   // stands out is the unevenly lit part of the paper, not boxy, but photographed.
   if (!isBoxy(piece, width, height) && !(piece.area >= 0.05 * width * height && looksPhotographed(picture, piece))) return null;
   return foundPaper(picture);
+}
+
+/** Least of the border's red, green and blue for paper that overexposure may have clipped (`isDrawingOnClippedPaper`). */
+const CLIPPED_PAPER = 200;
+/**
+ * Most median stroke width (`medianStrokeWidth`), as a share of the piece's larger side, of a drawing on clipped paper:
+ * the drawings, brightened ×1.3 … ×2.5, measure 0.010–0.125 (char3's crayon the most); the sprites saved as JPEG on
+ * white, at their size or enlarged ×4, 0.29–0.75.
+ */
+const DRAWN_STROKE = 0.2;
+
+/**
+ * True when what stands out from a bright, flat border is a drawing photographed on paper that the exposure clipped to
+ * white, not a sprite: drawn strokes (thin for the piece's size, `DRAWN_STROKE`) with a photo's grain in them
+ * (`looksPhotographed`). The background method keeps what is ink and loses what is paper inside the outline:
+ * char1 brightened ×2 came out as its outline (IoU 0.40), char4 ×1.6 as its lines (0.58), char3 ×2 as crayon with
+ * paper showing through (0.85). The ink method closes and fills them (0.99, 0.94, 0.99). A JPEG's ringing makes a
+ * sprite look photographed too, but its body is wide.
+ */
+function isDrawingOnClippedPaper(picture: Picture, border: { readonly r: number; readonly g: number; readonly b: number }, piece: LargestPiece): boolean {
+  if (Math.min(border.r, border.g, border.b) < CLIPPED_PAPER || !looksPhotographed(picture, piece)) return false;
+  const [x0, y0, x1, y1] = piece.box;
+  return medianStrokeWidth(piece.mask, picture.width, picture.height, piece.box) < DRAWN_STROKE * Math.max(x1 - x0, y1 - y0);
 }
 
 /** The piece covers a fifth of the picture and 60 % of its box: it may be a page (the cheap look before `findPaper`). */

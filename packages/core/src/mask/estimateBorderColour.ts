@@ -18,8 +18,9 @@ export interface BorderColour {
    */
   readonly flat: number;
   /**
-   * When under half the border lies near the median colour: the same figures for the border's commonest colour,
-   * the spread over the border pixels near it (`computeMask` uses them on a border that is no colour ramp).
+   * When under half the border lies near the median colour, or when the medians are not flat (`flat` under 0.5) but
+   * the border's commonest colour is (0.6 or more): the same figures for that commonest colour, the spread over the
+   * border pixels near it (`computeMask` uses them on a border that is no colour ramp).
    */
   readonly commonest?: Omit<BorderColour, 'commonest'>;
 }
@@ -54,18 +55,32 @@ export function estimateBorderColour(picture: Picture): BorderColour {
   // A character covering about half the border or more (a small sprite cropped tight) pulls each channel's median
   // off the background: the border's commonest colour is then offered too, its spread taken over the border pixels
   // near it (ladyBug_walk, 61×34, saved as JPEG 90 on white: the medians give (251, 249, 230), 34 from white).
+  // Near half, the medians can also land a few levels off a flat background, too far for `flat` to find it flat
+  // (ladyBug_walk enlarged ×3, 183×102, JPEG 95 on white: medians (255, 254, 251), flat 0.06, read as a dim photo's
+  // grain, IoU 0.31): the commonest colour is then offered when it is flat where the medians are not.
   const near = nearShare(rgb, r, g, b);
-  if (near >= 0.5) return median;
+  if (near >= 0.5 && median.flat >= FLAT_MEDIANS) return median;
   const [cr, cg, cb] = commonestColour(rgb);
   // The background holds much of the border still; on a gradient of paper no colour does (a photo of blank paper).
   if (!(nearShare(rgb, cr, cg, cb) >= COMMONEST_SHARE)) return median;
+  const flat = flatShare(picture, cr, cg, cb);
+  if (near >= 0.5 && !(flat >= FLAT_COMMONEST)) return median;
   hd.fill(0);
   for (let k = 0; k < 3 * ring.length; k += 3) {
     const d = Math.abs(rgb[k] - cr) + Math.abs(rgb[k + 1] - cg) + Math.abs(rgb[k + 2] - cb);
     if (d <= NEAR) hd[d]++;
   }
-  return { ...median, commonest: { r: cr, g: cg, b: cb, spread: histogramMedian(hd), transparent, flat: flatShare(picture, cr, cg, cb) } };
+  return { ...median, commonest: { r: cr, g: cg, b: cb, spread: histogramMedian(hd), transparent, flat } };
 }
+
+/** `flat` of the medians under which, on a border mostly near them, the commonest colour is looked at too. */
+const FLAT_MEDIANS = 0.5;
+/**
+ * `flat` of the commonest colour from which it is offered on a border mostly near the medians: a flat colour. Grain
+ * keeps photographed paper far under it (at most 0.35 round its medians, dimmed or not; paper clipped white by
+ * overexposure is flat round its medians already).
+ */
+const FLAT_COMMONEST = 0.6;
 
 /** The share of the ring's colours (`[r, g, b, ...]`) within `NEAR` of (r, g, b). */
 function nearShare(rgb: Uint8Array, r: number, g: number, b: number): number {

@@ -10,6 +10,7 @@ import { boxMean } from '../../src/mask/boxMean.ts';
 import { adaptiveThreshold } from '../../src/mask/adaptiveThreshold.ts';
 import { alphaRuns } from '../../src/mask/alphaRuns.ts';
 import { colourRuns } from '../../src/mask/colourRuns.ts';
+import { medianStrokeWidth } from '../../src/mask/medianStrokeWidth.ts';
 import type { RunList } from '../../src/mask/pushRun.ts';
 
 /** Parses rows of '#' (1) and '.' (0). */
@@ -322,5 +323,33 @@ describe('alphaRuns and colourRuns', () => {
     const c = colourRuns(p, 255, 255, 255, 48);
     expect([...paintRuns(c, 3, 2)]).toEqual([0, 1, 0, 1, 0, 0]);
     expect(c.transparent).toBe(1);
+  });
+});
+
+describe('medianStrokeWidth', () => {
+  /** A square ring of stroke `t` inside an `n` × `n` picture, 2 px from its edges. */
+  function ring(n: number, t: number): Uint8Array {
+    const m = new Uint8Array(n * n);
+    for (let y = 2; y < n - 2; y++) for (let x = 2; x < n - 2; x++) if (Math.min(x - 2, y - 2, n - 3 - x, n - 3 - y) < t) m[y * n + x] = 1;
+    return m;
+  }
+
+  it('gives a ring its stroke, whatever the length of its sides, and a filled square its side', () => {
+    for (const [n, t] of [[20, 1], [40, 3], [120, 7]] as const) expect(medianStrokeWidth(ring(n, t), n, n, [0, 0, n, n])).toBe(t);
+    const square = grid(['......', '.####.', '.####.', '.####.', '.####.', '......']);
+    expect(medianStrokeWidth(square.data, 6, 6, [1, 1, 5, 5])).toBe(4);
+    expect(medianStrokeWidth(new Uint8Array(36), 6, 6, [0, 0, 6, 6])).toBe(0);
+  });
+
+  // The mean horizontal run, which isOutline takes, is pulled up by a drawing's long horizontal strokes; this is not.
+  it('measures a long horizontal bar by its height (property: bars of random size and place)', () => {
+    fc.assert(fc.property(fc.integer({ min: 1, max: 12 }), fc.integer({ min: 0, max: 60 }), fc.integer({ min: 0, max: 20 }), fc.integer({ min: 0, max: 30 }), (t, extra, x0, y0) => {
+      const w = 100, h = 50, length = t + extra;
+      const m = new Uint8Array(w * h);
+      for (let y = y0; y < y0 + t; y++) m.fill(1, y * w + x0, y * w + x0 + length);
+      expect(medianStrokeWidth(m, w, h, [0, 0, w, h])).toBe(t);
+      // The box given clips nothing that lies inside it.
+      expect(medianStrokeWidth(m, w, h, [x0, y0, x0 + length, y0 + t])).toBe(t);
+    }));
   });
 });

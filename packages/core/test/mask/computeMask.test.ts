@@ -115,20 +115,33 @@ describe('computeMask on the drawings photographed at another resolution (metamo
 
 // Bug: a dim photo's paper grain is faint, and under the paper-spread threshold the border was taken for a flat
 // colour: char3 at 0.4–0.6 of its brightness and char4 at 0.3–0.5 gave IoU 0.46–0.78 and skeletons of 0–7 ends.
-describe('computeMask on the drawings photographed darker (metamorphic)', () => {
-  it.each([0.3, 0.45, 0.6])('at %d of the brightness the method stays ink and the IoU >= 0.95 each', async (factor) => {
+describe('computeMask on the drawings photographed darker or brighter (metamorphic)', () => {
+  /** Each drawing with its red, green and blue times `factor` (clipped at 255): the method and IoU of its mask. */
+  async function atBrightness(factor: number, floor: number): Promise<string> {
     const scores: string[] = [];
     for (const name of drawingNames) {
       const picture = await loadPicture(drawingPath(name, 'texture.png'));
-      const data = Uint8Array.from(picture.data, (v, i) => (i % 4 === 3 ? v : Math.round(v * factor)));
+      const data = Uint8Array.from(picture.data, (v, i) => (i % 4 === 3 ? v : Math.min(255, Math.round(v * factor))));
       const hand = await loadMask(drawingPath(name, 'mask.png'));
       const { mask, method } = computeMask({ ...picture, data });
       expect(method, name).toBe('ink');
       const v = iou(mask.data, hand.data);
-      expect(v, name).toBeGreaterThanOrEqual(0.95);
+      expect(v, name).toBeGreaterThanOrEqual(floor);
       scores.push(`${name} ${v.toFixed(4)}`);
     }
-    console.log(`mask IoU at ${factor} of the brightness: ${scores.join(', ')}`);
+    return scores.join(', ');
+  }
+
+  it.each([0.3, 0.45, 0.6])('at %d of the brightness the method stays ink and the IoU >= 0.95 each', async (factor) => {
+    console.log(`mask IoU at ${factor} of the brightness: ${await atBrightness(factor, 0.95)}`);
+  });
+
+  // Bug: overexposed, the paper clips to flat white and the border reads as a flat colour. The background method then
+  // kept the ink and lost the paper inside it: at ×1.6 char3 0.92 and char4 0.58, at ×2 char1 0.40 (its outline) and
+  // char3 0.85 (paper through the crayon). Now drawn strokes with a photo's grain on clipped paper go to the ink method.
+  // (At ×2.5 char2's faint 2-px strokes clip away in places, and no method finds its hand: 0.40.)
+  it.each([1.6, 2])('brightened ×%d (paper clipped to white) the method is ink and the IoU >= 0.9 each', async (factor) => {
+    console.log(`mask IoU brightened ×${factor}: ${await atBrightness(factor, 0.9)}`);
   });
 
   // Counterexample met: adventurer_jump touches its frame, and on blue saved as JPEG (90, 75) the ringing round it
@@ -172,6 +185,35 @@ describe('computeMask on sprites saved as JPEG', () => {
     expect(wrong).toEqual([]);
     expect(low.every((l) => /^(flyMan_stand on #ffffff|flyMan_stand on #f4f4f4|spikeMan_walk1 on #f4f4f4)/.test(l)), low.join(', ')).toBe(true);
   });
+});
+
+// Bug: ladyBug_walk enlarged ×3 or ×4 and saved as JPEG on white covers about half its border, and the border's
+// medians landed a few levels off white, (255, 254, 251): too far for the border to count as flat, so its ringing was
+// read as a dim photo's grain and the ink method took the bug's outline (IoU 0.31). Now the border's commonest colour
+// stands in when it is flat where the medians are not. And a sprite's wide body keeps it from the test for a drawing on
+// paper clipped white, which JPEG ringing would otherwise pass.
+it('finds every sprite enlarged ×3 and ×4 and saved as JPEG on white and near-white on that colour', async () => {
+  const wrong: string[] = [];
+  const low: string[] = [];
+  for (const factor of [3, 4]) {
+    for (const name of kenneyNames) {
+      const meta = await sharp(kenneyPath(name)).metadata();
+      const [w, h] = [meta.width! * factor, meta.height! * factor];
+      const reference = alphaReference({ width: w, height: h, data: new Uint8Array(await sharp(kenneyPath(name)).resize(w, h).ensureAlpha().raw().toBuffer()) });
+      for (const colour of ['#ffffff', '#f4f4f4']) {
+        const jpeg = await sharp(kenneyPath(name)).resize(w, h).flatten({ background: colour }).jpeg({ quality: 80 }).toBuffer();
+        const { data, info } = await sharp(jpeg).ensureAlpha().raw().toBuffer({ resolveWithObject: true });
+        const { mask, method } = computeMask({ width: info.width, height: info.height, data: new Uint8Array(data) });
+        if (method !== 'background') wrong.push(`${name} ×${factor} on ${colour}: ${method}`);
+        const score = iou(mask.data, reference);
+        if (score < 0.9) low.push(`${name} ×${factor} on ${colour} ${score.toFixed(2)}`);
+      }
+    }
+  }
+  console.log(`sprites enlarged as JPEG on white, near-white: ${wrong.length} read as something else (${wrong.join(', ')}); IoU under 0.9: ${low.join(', ')}`);
+  expect(wrong).toEqual([]);
+  // flyMan's wings and spikeMan's spikes are nearly the background's colour.
+  expect(low.every((l) => /^(flyMan_stand|spikeMan_walk1) /.test(l)), low.join(', ')).toBe(true);
 });
 
 describe('computeMask on the kenney sprites (alpha)', () => {
