@@ -35,7 +35,9 @@ export interface MaskOptions {
    * - else `'background'` on the flat border colour, switching to `'ink'` when what differs from it
    *   is an outline drawing: thin lines (mean horizontal run under max(8, larger side / 40) px)
    *   whose enclosed holes are larger than the lines themselves; or a sheet of paper (a page
-   *   photographed on a table: a piece covering a fifth of the picture and 60 % of its bounding box).
+   *   photographed on a table: a piece covering a fifth of the picture and 60 % of its bounding box); or a drawing
+   *   on paper that overexposure clipped to flat white (a border of 200 or more in each channel, strokes under a
+   *   fifth of the piece's size wide by `medianStrokeWidth`, with a photo's grain in them; not under 160 px a side).
    */
   readonly method?: 'auto' | MaskMethod;
   /** `'ink'`: ink pieces smaller than this fraction of the largest ink piece are dropped before gaps are closed. Default 0.005. (Every method keeps only the largest piece in the end.) */
