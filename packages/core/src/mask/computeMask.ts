@@ -35,7 +35,7 @@ export interface MaskOptions {
    * - else `'background'` on the flat border colour, switching to `'ink'` when what differs from it
    *   is an outline drawing: thin lines (mean horizontal run under max(8, larger side / 40) px)
    *   whose enclosed holes are larger than the lines themselves; or a sheet of paper (a page
-   *   photographed on a table: a piece covering a fifth of the picture and 60 % of its bounding box); or a drawing
+   *   photographed on a table: a piece covering a fifth of the picture and 45 % of its bounding box); or a drawing
    *   on paper that overexposure clipped to flat white (a border of 200 or more in each channel, strokes under a
    *   fifth of the piece's size wide by `medianStrokeWidth`, with a photo's grain in them; not under 160 px a side).
    */
@@ -249,7 +249,7 @@ function isOutline(fg: Uint8Array, width: number, height: number, kept: KeptPiec
 /**
  * When what stands out from a flat border is a sheet of paper with a drawing on it (a photo of a page on a table,
  * `findPaper`), the page found (for the ink method), else null: first a cheap look, a piece covering at least a
- * fifth of the picture and 60 % of its box, or a twentieth and photographed.
+ * fifth of the picture and 45 % of its box, or a twentieth and photographed.
  */
 function sheetOf(picture: Picture, piece: LargestPiece): FoundPaper | null {
   const { width, height } = picture;
@@ -282,10 +282,37 @@ function isDrawingOnClippedPaper(picture: Picture, border: { readonly r: number;
   return medianStrokeWidth(piece.mask, picture.width, picture.height, piece.box) < DRAWN_STROKE * Math.max(x1 - x0, y1 - y0);
 }
 
-/** The piece covers a fifth of the picture and 60 % of its box: it may be a page (the cheap look before `findPaper`). */
+/**
+ * Least share of its box (axis-aligned, or along the diagonals) that a page fills, at any turn, for `findPaper` to
+ * look at it (which then measures it against its smallest box at any turn). The axis-aligned box alone, at 0.6, lost
+ * every page turned more than about 20° (the drawings turned 25–60° with transparent corners came out as the whole
+ * page: 2 ends); a sheet of A4 turned 45° fills 0.49 of it.
+ */
+const BOXY = 0.45;
+
+/** The piece covers a fifth of the picture and `BOXY` of its box, axis-aligned or diagonal: it may be a page (the cheap look before `findPaper`). */
 function isBoxy(piece: LargestPiece, width: number, height: number): boolean {
+  if (!(piece.area >= 0.2 * width * height)) return false;
   const [x0, y0, x1, y1] = piece.box;
-  return piece.area >= 0.2 * width * height && piece.area >= 0.6 * (x1 - x0) * (y1 - y0);
+  if (piece.area >= BOXY * (x1 - x0) * (y1 - y0)) return true;
+  // Turned near 45°, a page fills the box of the diagonals (x + y, x − y) better: with the axis-aligned box, a sheet up
+  // to three times as long as wide fills 45 % of one of them at any turn. Each row's first and last pixel bound it.
+  const { mask } = piece;
+  let [sumLow, sumHigh, differenceLow, differenceHigh] = [Infinity, -Infinity, Infinity, -Infinity];
+  for (let y = y0; y < y1; y++) {
+    const row = y * width;
+    let first = x0;
+    while (first < x1 && !mask[row + first]) first++;
+    if (first === x1) continue;
+    let last = x1 - 1;
+    while (!mask[row + last]) last--;
+    sumLow = Math.min(sumLow, first + y);
+    sumHigh = Math.max(sumHigh, last + y);
+    differenceLow = Math.min(differenceLow, first - y);
+    differenceHigh = Math.max(differenceHigh, last - y);
+  }
+  // (x, y) ↦ (x + y, x − y) doubles areas.
+  return piece.area >= (BOXY * (sumHigh - sumLow + 1) * (differenceHigh - differenceLow + 1)) / 2;
 }
 
 /** `findPaper` on the picture, with the grey levels it was found on (what the ink method takes), or null. */

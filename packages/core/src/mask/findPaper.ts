@@ -18,6 +18,12 @@ const LEAST_PAGE_GREY = 100;
 const LEAST_SHEET = 0.2;
 /** Pixels kept clear inside the sheet's edge (its shadow and the threshold's band along it). */
 const EDGE_MARGIN = 2;
+/**
+ * Pixels kept clear inside a turned page's edge in a digital margin: turning the photo blended its edge with the
+ * margin over a pixel, which reads as a line of ink all round the page (the drawings turned 25–60° on black: the
+ * whole page came out as the mask, IoU 0.28–0.50). A straight page's edge in a digital margin is sharp: none.
+ */
+const TURNED_EDGE_MARGIN = 1;
 
 /**
  * The sheet of paper in a photo that shows more than the paper (a table, a carpet, a white margin around the
@@ -35,7 +41,8 @@ const EDGE_MARGIN = 2;
  * is a quadrilateral, turned a little in the photo; a character, what remains when the border is paper, rarely
  * fills a box so), its commonest grey level is light (at least 100: paper, even in a dim photo) and it holds a
  * drawing (`holdsDrawing`). It is then eroded by 2 px (a drawing that reaches the page's edge loses those 2 px
- * there), but not in a digital margin, whose edge is sharp. On a transparent border the sheet is the opaque part,
+ * there), but not in a digital margin round a straight page, whose edge is sharp (round a turned one, by 1 px: the
+ * turn blended the edge). On a transparent border the sheet is the opaque part,
  * with the same tests.
  * @param picture The photo (RGBA, image pixels).
  * @param grey Its grey levels, `width * height`, 0 = black, row-major (the ink method's darkest channel).
@@ -73,7 +80,7 @@ export function findPaper(picture: Picture, grey: Uint8Array): { readonly sheet:
     const r = pieces.runs;
     if (r[4 * k + 3] === best) sheet.fill(1, r[4 * k] * width + r[4 * k + 1], r[4 * k] * width + r[4 * k + 2]);
   }
-  return pageOf(sheet, grey, width, height, digital ? 0 : EDGE_MARGIN);
+  return pageOf(sheet, grey, width, height, digital);
 }
 
 /**
@@ -85,16 +92,17 @@ function opaquePage(picture: Picture, grey: Uint8Array): { readonly sheet: Uint8
   const opaque = new Uint8Array(width * height);
   let area = 0;
   for (let i = 0; i < opaque.length; i++) area += opaque[i] = data[4 * i + 3] >= 128 ? 1 : 0;
-  return area >= LEAST_SHEET * width * height ? pageOf(opaque, grey, width, height, EDGE_MARGIN) : null;
+  return area >= LEAST_SHEET * width * height ? pageOf(opaque, grey, width, height, false) : null;
 }
 
 /**
  * The piece as a page with a drawing on it, or null: its holes filled, it must fill at least 85 % of the smallest
  * box that holds it at any turn, its commonest grey level be light (at least 100) and it hold a drawing
- * (`holdsDrawing`); it is then eroded by `margin` px.
+ * (`holdsDrawing`); it is then eroded by `EDGE_MARGIN` px, or in a digital margin (`sharpEdge`) by none when the
+ * page is straight and by `TURNED_EDGE_MARGIN` when it is turned.
  * `piece`: `width * height` 0/1, row-major (not changed); `grey`: the picture's grey levels, same layout.
  */
-function pageOf(piece: Uint8Array, grey: Uint8Array, width: number, height: number, margin: number): { readonly sheet: Uint8Array; readonly page: number } | null {
+function pageOf(piece: Uint8Array, grey: Uint8Array, width: number, height: number, sharpEdge: boolean): { readonly sheet: Uint8Array; readonly page: number } | null {
   const filled = fillHoles(piece, width, height);
   let area = 0;
   let [x0, x1, y0, y1] = [width, 0, height, 0];
@@ -105,18 +113,21 @@ function pageOf(piece: Uint8Array, grey: Uint8Array, width: number, height: numb
       [x0, x1, y0, y1] = [Math.min(x0, x), Math.max(x1, x + 1), Math.min(y0, y), Math.max(y1, y + 1)];
     }
   }
-  if (area === 0 || area < LEAST_FILL * smallestTurnedBox(filled, width, height, x0, x1, y0, y1)) return null;
+  if (area === 0) return null;
+  const box = smallestTurnedBox(filled, width, height, x0, x1, y0, y1);
+  if (area < LEAST_FILL * box.area) return null;
   const page = paperLevel(grey, filled);
   if (page < LEAST_PAGE_GREY || !holdsDrawing(grey, filled, page)) return null;
+  const margin = !sharpEdge ? EDGE_MARGIN : box.degrees === 0 ? 0 : TURNED_EDGE_MARGIN;
   return { sheet: margin > 0 ? morphology(filled, width, height, 'erode', margin) : filled, page };
 }
 
 /**
- * The area of the smallest box, turned by any whole multiple of 3°, that holds the piece (pixels): its outline's
- * pixels projected on each turned pair of axes. The rotating-calipers minimum would be exact; 3° steps are
- * within 5 % of it for any box, enough to tell a page from a figure.
+ * The area of the smallest box, turned by any whole multiple of 3°, that holds the piece (pixels), and that turn
+ * (degrees, 0 … 87): its outline's pixels projected on each turned pair of axes. The rotating-calipers minimum would
+ * be exact; 3° steps are within 5 % of it for any box, enough to tell a page from a figure.
  */
-function smallestTurnedBox(piece: Uint8Array, width: number, height: number, x0: number, x1: number, y0: number, y1: number): number {
+function smallestTurnedBox(piece: Uint8Array, width: number, height: number, x0: number, x1: number, y0: number, y1: number): { readonly area: number; readonly degrees: number } {
   const xs: number[] = [];
   const ys: number[] = [];
   for (let y = y0; y < y1; y++) {
@@ -130,6 +141,7 @@ function smallestTurnedBox(piece: Uint8Array, width: number, height: number, x0:
     }
   }
   let best = Infinity;
+  let bestDegrees = 0;
   for (let degrees = 0; degrees < 90; degrees += 3) {
     const [c, s] = [Math.cos((degrees * Math.PI) / 180), Math.sin((degrees * Math.PI) / 180)];
     let [u0, u1, v0, v1] = [Infinity, -Infinity, Infinity, -Infinity];
@@ -138,9 +150,10 @@ function smallestTurnedBox(piece: Uint8Array, width: number, height: number, x0:
       const v = c * ys[k] - s * xs[k];
       [u0, u1, v0, v1] = [Math.min(u0, u), Math.max(u1, u), Math.min(v0, v), Math.max(v1, v)];
     }
-    best = Math.min(best, (u1 - u0 + 1) * (v1 - v0 + 1));
+    const area = (u1 - u0 + 1) * (v1 - v0 + 1);
+    if (area < best) [best, bestDegrees] = [area, degrees];
   }
-  return best;
+  return { area: best, degrees: bestDegrees };
 }
 
 /**

@@ -12,6 +12,9 @@
 // turned 7° with transparent corners: the alpha method took the whole page (0.28–0.50), and so did the ink method;
 // the opaque part is now looked at as a page. Both now give the photo's own IoU (0.963–0.985).
 import { beforeAll, describe, expect, it } from 'vitest';
+import sharp from 'sharp';
+import { buildRig } from '../../src/pipeline/buildRig.ts';
+import { JointKind } from '../../src/types.ts';
 import { computeMask } from '../../src/mask/computeMask.ts';
 import { findPaper } from '../../src/mask/findPaper.ts';
 import { darkestChannel } from '../../src/mask/inkForeground.ts';
@@ -107,6 +110,42 @@ describe('a page photographed on a table', () => {
     });
   }
 });
+
+// Two bugs met turning the photos by sharp (which blends the turned edge with the colour laid round it). Turned 25–60°
+// with transparent corners, the opaque page filled under 60 % of its upright box, so it was never looked at as a page
+// and the whole page came out (2 ends); now its box along the diagonals counts too (`isBoxy`). Turned so on black or
+// brown, the page was found but its blended edge read as ink all round it, in a digital margin left unshrunk (IoU
+// 0.28–0.50, 2 ends); now the page is shrunk by a pixel there when it is turned.
+describe('a page turned by an image editor (blended edge), on transparency, black and a brown backdrop', () => {
+  it('gives the drawing\'s mask (IoU within 0.04 of the photo upright) and, at 45°, the same count of end joints', async () => {
+    const figures: string[] = [];
+    for (const name of drawingNames) {
+      const path = drawingPath(name, 'texture.png');
+      const upright = await loadPicture(path);
+      const truthUpright = await loadPicture(drawingPath(name, 'mask.png'));
+      const plain = iou(computeMask(upright).mask.data, truthUpright);
+      const ends = (picture: Picture) => Array.from(buildRig(picture).skeleton.jointKinds).filter((k) => k === JointKind.end).length;
+      const uprightEnds = ends(upright);
+      for (const degrees of [30, 45]) {
+        const truth = await turned(drawingPath(name, 'mask.png'), degrees, { r: 0, g: 0, b: 0, alpha: 1 });
+        for (const [backdrop, colour] of [['clear', { r: 0, g: 0, b: 0, alpha: 0 }], ['black', { r: 0, g: 0, b: 0, alpha: 1 }], ['brown', { r: 120, g: 90, b: 60, alpha: 1 }]] as const) {
+          const photo = await turned(path, degrees, colour);
+          const score = iou(computeMask(photo).mask.data, truth);
+          figures.push(`${name} ${degrees}° ${backdrop} ${score.toFixed(3)}`);
+          expect(score, `${name} ${degrees}° on ${backdrop}`).toBeGreaterThanOrEqual(plain - 0.04);
+          if (degrees === 45 && backdrop === 'black') expect(ends(photo), `${name} 45° on black: end joints`).toBe(uprightEnds);
+        }
+      }
+    }
+    console.log(`pages turned by sharp: ${figures.join(', ')}`);
+  });
+});
+
+/** The picture at `path` turned by `degrees` (clockwise) by sharp, its canvas grown to hold it and filled with `background`. */
+async function turned(path: string, degrees: number, background: { r: number; g: number; b: number; alpha: number }): Promise<Picture> {
+  const { data, info } = await sharp(path).ensureAlpha().rotate(degrees, { background }).raw().toBuffer({ resolveWithObject: true });
+  return { width: info.width, height: info.height, data: new Uint8Array(data) };
+}
 
 // Bug: a photo on a canvas widened with a picked colour (here its top-left pixel's, near the paper's): the margin's
 // colour was taken for the background with the tolerance of a photo's (48), so char1's paper, darker on the right,
