@@ -7,10 +7,11 @@ const MAX_HOLE_AREA = 0.01;
 /** More small holes than this in one piece are a pattern (lace, a net, a perforated shield), not contacts: none is opened. */
 const MAX_CONTACTS = 8;
 /**
- * A notch of the outer outline turns inwards by at least 30° (the shared sprites' contacts turn 40–55° at the default
- * detail, 31–38° at detail 0 and 0.25, where simplification blunts them).
+ * A notch of the outer outline turns inwards by at least 25° (the shared sprites' contacts turn 40–55° at the default
+ * detail, 31–38° at detail 0 and 0.25, where simplification blunts them; turned by an image editor, which blends the
+ * edge, as little as 28°: soldier_walk1 and player_walk1 at 40°, which kept their holes at 30°).
  */
-const MIN_NOTCH_TURN = (30 * Math.PI) / 180;
+const MIN_NOTCH_TURN = (25 * Math.PI) / 180;
 /** How far along the outline each way a vertex's turn is measured, pixels (a pixel step's jag is no notch). */
 const TURN_REACH = 4;
 /** Longest bridge, as a multiple of the hole's distance to the outer polygon (its nearest vertex, notch or not). */
@@ -87,22 +88,24 @@ export function openContactHoles(polygon: Contour, holes: readonly Contour[], ob
 }
 
 /** The outer ring joined to the hole by the shortest bridge from a notch, with its notch flags; null when there is none. */
-function bridgeHole(outer: Float64Array, notches: Uint8Array, hole: Float64Array, others: readonly Float64Array[]) {
+function bridgeHole(outer: Float64Array, notches: Uint8Array, whole: Float64Array, others: readonly Float64Array[]) {
   const n = outer.length >> 1;
-  const m = hole.length >> 1;
-  const distance = (i: number, j: number) => Math.hypot(outer[2 * i] - hole[2 * j], outer[2 * i + 1] - hole[2 * j + 1]);
+  const distance = (i: number, j: number) => Math.hypot(outer[2 * i] - whole[2 * j], outer[2 * i + 1] - whole[2 * j + 1]);
   let nearest = Infinity;
-  for (let i = 0; i < n; i++) for (let j = 0; j < m; j++) nearest = Math.min(nearest, distance(i, j));
+  for (let i = 0; i < n; i++) for (let j = 0; j < whole.length >> 1; j++) nearest = Math.min(nearest, distance(i, j));
   const pairs: [number, number, number][] = [];
   for (let i = 0; i < n; i++) {
     if (!notches[i]) continue;
-    for (let j = 0; j < m; j++) {
+    for (let j = 0; j < whole.length >> 1; j++) {
       const d = distance(i, j);
       if (d <= MAX_BRIDGE * nearest) pairs.push([d, i, j]);
     }
   }
   pairs.sort((p, q) => p[0] - q[0]);
-  for (const [, i, j] of pairs.slice(0, MAX_TRIES)) {
+  for (const [, i, nearestOnHole] of pairs.slice(0, MAX_TRIES)) {
+    // The hole from the bridge's vertex on, without the vertices closer to it than the bridge is wide (see `thinAround`).
+    const { ring: hole, m } = thinAround(whole, nearestOnHole);
+    const j = 0;
     for (const side of [1, -1]) {
       const sides = bridgeSides(outer, i, hole, j, side);
       if (sides.some((s) => crossesAny(s, outer, i, hole, j, others)) || !connectorsClear(outer, i, hole, j, sides)) continue;
@@ -116,6 +119,32 @@ function bridgeHole(outer: Float64Array, notches: Uint8Array, hole: Float64Array
     }
   }
   return null;
+}
+
+/**
+ * The ring started at vertex j (it becomes vertex 0), without the vertices next to it, either way along the ring, that
+ * lie closer to it than `BRIDGE_WIDTH`: the bridge splits vertex j into two copies half the width to either side, which
+ * would land beyond such a neighbour and fold the ring (a small hole's vertices lie a pixel apart: soldier_walk1
+ * turned 25° kept its contact hole, and the skeleton lost the arm and the leg round it). At least 3 vertices stay.
+ */
+function thinAround(ring: Float64Array, j: number): { readonly ring: Float64Array; readonly m: number } {
+  const count = ring.length >> 1;
+  const near = (k: number) => Math.hypot(ring[2 * k] - ring[2 * j], ring[2 * k + 1] - ring[2 * j + 1]) < BRIDGE_WIDTH;
+  let after = 1;
+  while (after < count - 2 && near((j + after) % count)) after++;
+  let before = 1;
+  while (after + before < count - 1 && near((j - before + count) % count)) before++;
+  // Kept: j, then j + after … j − before (ring order).
+  const m = count - (after - 1) - (before - 1);
+  const out = new Float64Array(2 * m);
+  out[0] = ring[2 * j];
+  out[1] = ring[2 * j + 1];
+  for (let c = 1; c < m; c++) {
+    const k = (j + after + c - 1) % count;
+    out[2 * c] = ring[2 * k];
+    out[2 * c + 1] = ring[2 * k + 1];
+  }
+  return { ring: out, m };
 }
 
 type Segment = [number, number, number, number];

@@ -3,6 +3,7 @@
 // hole and the hand is a bend joint on the loop, not an end; opened, the skeleton is a tree and the hand is an end.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import sharp from 'sharp';
 import { triangulatePolygon } from '../../src/triangulate/triangulatePolygon.ts';
 import { buildRig } from '../../src/pipeline/buildRig.ts';
 import { openContactHoles } from '../../src/polygon/openContactHoles.ts';
@@ -101,12 +102,16 @@ describe('openContactHoles', () => {
     expect(buildRig(picture).holes).toHaveLength(kept);
   });
 
-  it('property: a small hole beside a notch of a random star is joined into a simple polygon the CDT tiles exactly', () => {
+  /**
+   * Property: a small ring of `sides` vertices (`sides` and its radius drawn from the ranges) beside a notch of a random
+   * star is joined into a simple polygon the CDT tiles exactly, or left as a hole; returns how many of 200 were joined.
+   */
+  function joinedStars(sides: [number, number], size: [number, number], seed: number): number {
     let opened = 0;
     fc.assert(
       fc.property(
         fc.integer({ min: 4, max: 9 }), fc.double({ min: 0.45, max: 0.8, noNaN: true }), fc.double({ min: 0, max: 6.28, noNaN: true }),
-        fc.double({ min: 0.15, max: 0.6, noNaN: true }), fc.integer({ min: 3, max: 7 }), fc.double({ min: 2, max: 6, noNaN: true }),
+        fc.double({ min: 0.15, max: 0.6, noNaN: true }), fc.integer({ min: sides[0], max: sides[1] }), fc.double({ min: size[0], max: size[1], noNaN: true }),
         (points, inner, turn, depth, sides, size) => {
           // A star about (200, 200), radius 150, its edges cut into 2.5 px steps as the pipeline resamples a polygon;
           // a notch at angle `turn`; a small ring `depth` of the way in from it.
@@ -140,10 +145,38 @@ describe('openContactHoles', () => {
           expect(checkTriMesh(triangulatePolygon(result.polygon), result.polygon)).toEqual([]);
         },
       ),
-      { numRuns: 200, seed: 2415 },
+      { numRuns: 200, seed },
     );
+    return opened;
+  }
+
+  it('property: a small hole beside a notch of a random star is joined into a simple polygon the CDT tiles exactly', () => {
     // Most stars open their hole (the notch is the nearest outline); the rest are skipped by the bridge bound.
-    expect(opened).toBeGreaterThan(100);
+    expect(joinedStars([3, 7], [2, 6], 2415)).toBeGreaterThan(100);
+  });
+
+  // Two bugs met turning the sprites by sharp, which blends their edge. A small hole traced off a turned sprite has its
+  // vertices a pixel apart, closer than the bridge is wide: the bridge's copies of its vertex landed beyond the next
+  // vertex, every try crossed the hole's own edges, and the hole stayed (soldier_walk1 at 25°: the arm and the leg round
+  // it became a loop, 2 ends instead of 4). Now the hole's vertices nearer the bridge's vertex than its width are left
+  // out. And the blended notch turned 28° only, under the 30° asked (soldier_walk1 and player_walk1 at 40°): now 25°.
+  it('the sprites with a contact, turned 25°, 30° and 40° by an image editor, open it too and keep their ends', async () => {
+    for (const { name } of sprites) {
+      const upright = ends(buildRig(await loadPicture(kenneyPath(name)))).length;
+      for (const degrees of [25, 30, 40]) {
+        const { data, info } = await sharp(kenneyPath(name)).rotate(degrees, { background: { r: 0, g: 0, b: 0, alpha: 0 } }).ensureAlpha().raw().toBuffer({ resolveWithObject: true });
+        const rig = buildRig({ width: info.width, height: info.height, data: new Uint8Array(data) });
+        expect(checkSimplePolygon(rig.polygon.points), `${name} at ${degrees}°`).toEqual([]);
+        expect(rig.holes, `${name} at ${degrees}°: holes`).toHaveLength(0);
+        // adventurer_jump's tuft of hair is an end at some turns and not at others (the pipeline test's sweep).
+        if (name !== 'adventurer_jump') expect(ends(rig), `${name} at ${degrees}°: end joints`).toHaveLength(upright);
+      }
+    }
+  });
+
+  it('property: a small hole whose vertices lie closer than the bridge is wide is joined into a simple polygon too', () => {
+    // 161 of 200 are joined today; before thinAround, rings this dense mostly stayed holes.
+    expect(joinedStars([12, 24], [2, 4], 2416)).toBeGreaterThan(100);
   });
 
   it('leaves the polygon, the very same object, as it is when no hole qualifies (a square has no notch)', () => {
