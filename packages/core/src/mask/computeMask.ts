@@ -249,13 +249,12 @@ function isOutline(fg: Uint8Array, width: number, height: number, kept: KeptPiec
 /**
  * When what stands out from a flat border is a sheet of paper with a drawing on it (a photo of a page on a table,
  * `findPaper`), the page found (for the ink method), else null: first a cheap look, a piece covering at least a
- * fifth of the picture and 45 % of its box, or a twentieth and photographed.
+ * twentieth of the picture that looks photographed (`looksPhotographed`). A page on a table, or a photo in a flat
+ * digital margin of about its paper's colour (a canvas widened with a picked colour), has a photo's grain; a flat
+ * silhouette has none, and `findPaper` (20 ms on a 1024×1024 silhouette, 90 % of its mask's time) is not run.
  */
 function sheetOf(picture: Picture, piece: LargestPiece): FoundPaper | null {
-  const { width, height } = picture;
-  // Or a photo in a flat digital margin of about its paper's colour (a canvas widened with a picked colour): what
-  // stands out is the unevenly lit part of the paper, not boxy, but photographed.
-  if (!isBoxy(piece, width, height) && !(piece.area >= 0.05 * width * height && looksPhotographed(picture, piece))) return null;
+  if (!(piece.area >= 0.05 * picture.width * picture.height && looksPhotographed(picture, piece))) return null;
   return foundPaper(picture);
 }
 
