@@ -1,14 +1,17 @@
 // ARAP bench: `npx tsx packages/core/bench/arap.bench.ts` prints JSON.
 // Star-shaped "characters" of ~5k and ~20k vertices (grid + outline, Delaunay), four pins (the body and three
-// arm tips); one arm tip is dragged along a path. Reports medians of the factorisation, the whole
-// precomputation and an ARAP frame, the fill of L with and without the ordering, and, when Python's
-// `libigl` is importable, igl.arap_precomputation / igl.arap_solve on the same mesh and pins in the same run.
+// arm tips); one arm tip is dragged along a path for 180 frames. Reports medians of the factorisation, the whole
+// precomputation (from scratch, and with the mesh's elimination order computed once, `orderArapVertices`, as the
+// editor does: factorInMeshOrderMs is what a press then costs) and an ARAP frame (frames 61-180; the first 60, a
+// drag's first second at 60 fps, apart), the fill of L with and without the ordering, and, when Python's `libigl` is
+// importable, igl.arap_precomputation / igl.arap_solve on the same mesh and pins in the same run.
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { buildArapSystems } from '../src/arap/buildArapSystems.ts';
 import { precomputeArap } from '../src/arap/precomputeArap.ts';
+import { orderArapVertices } from '../src/arap/orderArapVertices.ts';
 import { solveArap } from '../src/arap/solveArap.ts';
 import { numericLDLTAlongside } from '../src/solve/numericLDLTAlongside.ts';
 import { orderMinimumDegree } from '../src/solve/orderMinimumDegree.ts';
@@ -45,6 +48,26 @@ function benchOurs(mesh: TriMesh, pins: Int32Array, reps: number, frames: number
   const factorMs: number[] = [];
   const orderMs: number[] = [];
   const precomputeMs: number[] = [];
+  const meshOrderMs: number[] = [];
+  const orderedFactorMs: number[] = [];
+  const orderedPrecomputeMs: number[] = [];
+  let ordering: Int32Array = new Int32Array(0);
+  for (let r = 0; r < reps; r++) {
+    // Once per mesh: its elimination order (the editor keeps it from the first ARAP press on the mesh).
+    let t = performance.now();
+    ordering = orderArapVertices(mesh.triangles, n);
+    meshOrderMs.push(performance.now() - t);
+    // A press with it: the free vertices in that order, then the symbolic and numeric factorisations alone.
+    t = performance.now();
+    const free = new Int32Array(systems.rigid.size);
+    let k = 0;
+    for (const v of ordering) if (pre0.freeIndex[v] >= 0) free[k++] = pre0.freeIndex[v];
+    numericLDLTAlongside(symbolicLDLT(systems.rigid, free), systems.rigid, systems.similarity);
+    orderedFactorMs.push(performance.now() - t);
+    t = performance.now();
+    precomputeArap(mesh, pins, ordering);
+    orderedPrecomputeMs.push(performance.now() - t);
+  }
   for (let r = 0; r < reps; r++) {
     let t = performance.now();
     const perm = orderMinimumDegree(systems.rigid);
@@ -72,7 +95,13 @@ function benchOurs(mesh: TriMesh, pins: Int32Array, reps: number, frames: number
     factorMs: round(median(factorMs)),
     orderingMs: round(median(orderMs)),
     precomputeMs: round(median(precomputeMs)),
-    frameMs: round(median(frameMs)),
+    meshOrderingMs: round(median(meshOrderMs)),
+    factorInMeshOrderMs: round(median(orderedFactorMs)),
+    precomputeInMeshOrderMs: round(median(orderedPrecomputeMs)),
+    fillLInMeshOrder: precomputeArap(mesh, pins, ordering).rigidFactor!.columnStarts[systems.rigid.size],
+    // A drag's first second runs code the engine has not optimised yet: reported apart from the frames after it.
+    firstSecondFrameMs: round(median(frameMs.slice(0, warmFrames))),
+    frameMs: round(median(frameMs.slice(warmFrames))),
     fillL: pre0.rigidFactor!.columnStarts[pre0.rigidFactor!.size],
     fillLNatural: natural.columnStarts[natural.size],
     fillA: systems.rigid.columnStarts[systems.rigid.size],
@@ -100,7 +129,7 @@ for iters in d['iters']:
     sol = []
     for bc in frames:
         t = time.perf_counter(); U = igl.arap_solve(bc, data, U); sol.append((time.perf_counter() - t) * 1000)
-    out[str(iters)] = {'precomputeMs': float(np.median(pre)), 'frameMs': float(np.median(sol)), 'last': U.reshape(-1).tolist()}
+    out[str(iters)] = {'precomputeMs': float(np.median(pre)), 'frameMs': float(np.median(sol[d['warm']:])), 'last': U.reshape(-1).tolist()}
 print(json.dumps(out))
 `;
 
@@ -109,7 +138,7 @@ function benchIgl(mesh: TriMesh, pins: Int32Array, reps: number, frames: number)
   try {
     const targets = new Float64Array(2 * pins.length);
     const frameList = Array.from({ length: frames }, (_, f) => Array.from(frameTargets(mesh, pins, f, targets)));
-    writeFileSync(join(dir, 'mesh.json'), JSON.stringify({ V: Array.from(mesh.vertices), F: Array.from(mesh.triangles), b: Array.from(pins), frames: frameList, reps, iters: [1, 10] }));
+    writeFileSync(join(dir, 'mesh.json'), JSON.stringify({ V: Array.from(mesh.vertices), F: Array.from(mesh.triangles), b: Array.from(pins), frames: frameList, reps, iters: [1, 10], warm: warmFrames }));
     writeFileSync(join(dir, 'arap.py'), iglScript);
     const text = execFileSync('python3', [join(dir, 'arap.py'), join(dir, 'mesh.json')], { encoding: 'utf8', maxBuffer: 1 << 28 });
     return JSON.parse(text) as Record<string, { precomputeMs: number; frameMs: number; last: number[] }>;
@@ -120,6 +149,9 @@ function benchIgl(mesh: TriMesh, pins: Int32Array, reps: number, frames: number)
   }
 }
 
+/** Frames of a drag's first second (60 fps), timed apart: after them the frame time is the median of the next 120. */
+const warmFrames = 60;
+
 const report: Record<string, unknown> = {
   method: 'Igarashi, Moscovich & Hughes 2005, two-step closed form (hard pins); step 1 Hermitian LDLᴴ, step 2 real LDLᵀ, AMD ordering',
   targets: { factorMs5k: 15, frameMs5k: 3, frameMs20k: 12 },
@@ -128,7 +160,7 @@ for (const [label, size] of [['5k', 5000], ['20k', 20000]] as const) {
   const mesh = starMesh(size);
   const pins = Int32Array.from([[500, 500], [960, 500], [500 + 470 * Math.cos(0.4 * Math.PI), 500 + 470 * Math.sin(0.4 * Math.PI)], [500 + 470 * Math.cos(1.2 * Math.PI), 500 + 470 * Math.sin(1.2 * Math.PI)]].map(([x, y]) => nearestVertex(mesh, x, y)));
   const reps = size > 10000 ? 7 : 15;
-  const frames = 60;
+  const frames = warmFrames + 120;
   const ours = benchOurs(mesh, pins, reps, frames);
   const igl = benchIgl(mesh, pins, Math.min(reps, 5), frames);
   const { lastFrame, ...oursFigures } = ours;

@@ -12,8 +12,10 @@ import { buildArapSystems } from './buildArapSystems.ts';
  *
  * The pins are hard constraints (the paper's elimination of constrained variables). Step 1's matrix is
  * factored as an n×n Hermitian LDLᴴ (complex x + iy per vertex), step 2's as a real LDLᵀ; both share one
- * approximate-minimum-degree ordering and symbolic analysis, since their patterns are the same. A handle
- * the user grabs inside a triangle is to be snapped to the nearest vertex by the caller.
+ * approximate-minimum-degree ordering and symbolic analysis, since their patterns are the same. With `ordering`
+ * (`orderArapVertices`, once per mesh) the free vertices are eliminated in its order and no ordering is computed
+ * here: a pointer-down is then the symbolic and numeric factorisation alone. A handle the user grabs inside a
+ * triangle is to be snapped to the nearest vertex by the caller.
  *
  * Special cases: with no pin, `solveArap` returns the rest shape; with one pin (on a connected mesh) it
  * translates the rest shape with the pin, which is the exact minimiser of both steps. A vertex in no
@@ -21,16 +23,20 @@ import { buildArapSystems } from './buildArapSystems.ts';
  *
  * @param mesh The rest mesh: `vertices` `[x0, y0, ...]` in image pixels, `triangles` 3 ids each (`neighbors` unused).
  * @param pinnedVertices Distinct vertex ids of the pins; `solveArap` takes their targets in this order.
+ * @param ordering Optional elimination order of every vertex of the mesh (`orderArapVertices` on its triangles):
+ *   each vertex id once. Without it, approximate minimum degree on the free vertices' system.
  * @returns The precomputation (factors, rest data and scratch), a plain object of typed arrays.
  * @throws HoneError `BAD_ARGUMENT` for a pin or triangle id out of range, a repeated pin, non-finite
- *   vertices, a mesh piece with fewer than two pins, or a degenerate mesh whose system is singular.
+ *   vertices, a mesh piece with fewer than two pins, an `ordering` that is not every vertex once, or a degenerate
+ *   mesh whose system is singular.
  * @example const pre = precomputeArap(mesh, Int32Array.of(12, 40, 7)); const moved = solveArap(pre, targets);
  */
-export function precomputeArap(mesh: TriMesh, pinnedVertices: Int32Array): ArapPrecomputation {
+export function precomputeArap(mesh: TriMesh, pinnedVertices: Int32Array, ordering?: Int32Array): ArapPrecomputation {
   const { vertices, triangles } = mesh;
   const n = vertices.length >> 1;
   checkMesh(vertices, triangles);
   const pinIndex = indexPins(pinnedVertices, n);
+  if (ordering) checkOrdering(ordering, n);
   const { freeIndex, freeCount } = indexFree(n, triangles, pinIndex);
   const pinCount = pinnedVertices.length;
   if (pinCount > 0) checkPiecesPinned(n, triangles, pinIndex, pinCount);
@@ -40,7 +46,7 @@ export function precomputeArap(mesh: TriMesh, pinnedVertices: Int32Array): ArapP
   let rigidCoupling: PinCoupling = emptyCoupling();
   if (pinCount >= 2 && freeCount > 0) {
     const systems = buildArapSystems(vertices, triangles, freeIndex, pinIndex, freeCount);
-    const symbolic = symbolicLDLT(systems.rigid);
+    const symbolic = symbolicLDLT(systems.rigid, ordering ? freeOrder(ordering, freeIndex, freeCount) : undefined);
     try {
       const factors = numericLDLTAlongside(symbolic, systems.rigid, systems.similarity);
       rigidFactor = factors.real;
@@ -82,6 +88,25 @@ function indexPins(pins: Int32Array, n: number): Int32Array {
     pinIndex[v] = k;
   }
   return pinIndex;
+}
+
+/** Throws unless `ordering` holds each of the n vertex ids once. */
+function checkOrdering(ordering: Int32Array, n: number): void {
+  if (ordering.length !== n) throw new HoneError('BAD_ARGUMENT', `ordering holds ${ordering.length} vertex ids, the mesh has ${n} vertices`);
+  const seen = new Uint8Array(n);
+  for (let k = 0; k < n; k++) {
+    const v = ordering[k];
+    if (!(v >= 0 && v < n) || seen[v]) throw new HoneError('BAD_ARGUMENT', `ordering names vertex ${v} ${seen[v] ? 'twice' : 'outside the mesh'} (at ${k})`);
+    seen[v] = 1;
+  }
+}
+
+/** The free vertices' elimination order (indices into the free numbering), in `ordering`'s order. */
+function freeOrder(ordering: Int32Array, freeIndex: Int32Array, freeCount: number): Int32Array {
+  const out = new Int32Array(freeCount);
+  let k = 0;
+  for (let i = 0; i < ordering.length; i++) if (freeIndex[ordering[i]] >= 0) out[k++] = freeIndex[ordering[i]];
+  return out;
 }
 
 /** Numbers the vertices that are solved for: in some triangle and not pinned. */

@@ -2,6 +2,7 @@ import { precomputeArap } from '../../../../core/src/arap/precomputeArap.ts';
 import { solveArap } from '../../../../core/src/arap/solveArap.ts';
 import type { ArapPrecomputation } from '../../../../core/src/arap/ArapPrecomputation.ts';
 import { precomputeUntangling, untangleTriangles } from '../../../../core/src/skin/untangleTriangles.ts';
+import { arapOrderingOf } from '../../model/arapOrdering.ts';
 import type { ImagePoint, ToolContext, ToolState } from '../ToolState.ts';
 import { arapIdle } from './Idle.ts';
 
@@ -10,7 +11,8 @@ const clickTravel = 3;
 
 /**
  * ARAP tool, pressed on a vertex: the system for the pins plus this handle is built and factored now (core's
- * `precomputeArap`, on the shape as shown, which is ARAP's rest); every move then solves one frame
+ * `precomputeArap`, on the shape as shown, which is ARAP's rest, in the mesh's elimination order kept from the first
+ * press, `arapOrderingOf`); every move then solves one frame
  * (`solveArap`), the pins held where they are shown and the handle at the pointer, and unfolds what it folded
  * where the other vertices can (`untangleTriangles`, orientations from the mesh at rest). Release commits the shape.
  */
@@ -23,7 +25,8 @@ export function pressing(ctx: ToolContext, handle: number, start: ImagePoint): T
   pins.push(handle);
   let pre: ArapPrecomputation | null = null;
   try {
-    pre = precomputeArap({ vertices: rest, triangles: d.mesh.triangles, neighbors: d.mesh.neighbors }, Int32Array.from(pins));
+    const ordering = arapOrderingOf(d.mesh.triangles, rest.length >> 1);
+    pre = precomputeArap({ vertices: rest, triangles: d.mesh.triangles, neighbors: d.mesh.neighbors }, Int32Array.from(pins), ordering);
   } catch (e) {
     ctx.notify(`ARAP cannot hold these pins: ${(e as Error).message}`);
   }
