@@ -2,6 +2,7 @@ import type { Picture } from '../types.ts';
 import { HoneError } from '../errors.ts';
 import { renderMesh } from '../render/renderMesh.ts';
 import { skirtMesh } from '../render/skirtMesh.ts';
+import { orderLayerTriangles, rankMovedTriangles } from '../render/rankMovedTriangles.ts';
 import type { FrameLayout } from './fitLayout.ts';
 
 /** An opaque background colour `[r, g, b]` (0–255), or transparent. */
@@ -17,15 +18,14 @@ export interface FrameOptions {
 
 /** Band drawn outside the mesh's boundary, image pixels: the CDT runs through boundary pixel centres. */
 const SKIRT_MARGIN = 2;
-/** A triangle with a vertex this far (image px) from its reference place belongs to the moving layer. */
-const MOVED = 0.5;
 
 /**
  * Renders one frame of a posed character: antialiased, premultiplied-alpha correct, at any size.
  *
  * The mesh (with a 2 px skirt, as `posePicture` does) is texture-mapped by `renderMesh` at `supersample`×
  * the output resolution, in two layers (triangles near their reference place, then those that moved off it,
- * so a moving limb goes over the body; each layer first-wins so overlaps never blend twice). The layers are
+ * so a moving limb goes over the body; each layer first-wins, the most moved first, so overlaps never blend twice and a
+ * limb goes over a body that a solver nudged: `rankMovedTriangles`). The layers are
  * composited source-over, box-filtered down in PREMULTIPLIED alpha (a transparent sample adds no colour, so
  * edges do not darken or fringe), then laid over the background.
  * @param texture The character's texture, straight RGBA (e.g. `cutoutTexture`); rest positions are its pixels.
@@ -82,13 +82,14 @@ export function renderFrame(
       placed[i + 1] -= box[1] * ss;
     }
   }
-  const moved = movedTriangles(reference, posed, triangles);
+  const displacement = rankMovedTriangles(reference, posed, triangles);
+  const layerOf = (want: number) => orderLayerTriangles(mesh.triangles, mesh.owners, triangles.length / 3, (o) => Number(displacement[o] > 0) === want, displacement);
   const below = new Uint8Array(width * height * 4);
   const above = new Uint8Array(width * height * 4);
   const drawn = new Uint8Array(width * height);
   // Folded flaps are dropped, as the editor's view drops them, so an export looks like its preview.
-  renderMesh(texture, mesh.rest, placed, layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 0), { width, height, data: below }, drawn, turnedOver);
-  const top = layerTriangles(mesh.triangles, mesh.owners, moved, triangles.length / 3, 1);
+  renderMesh(texture, mesh.rest, placed, layerOf(0), { width, height, data: below }, drawn, turnedOver);
+  const top = layerOf(1);
   if (top.length > 0) {
     drawn.fill(0);
     renderMesh(texture, mesh.rest, placed, top, { width, height, data: above }, drawn, turnedOver);
@@ -98,28 +99,7 @@ export function renderFrame(
 
 const turnedOver = { dropTurnedOver: true } as const;
 
-function movedTriangles(reference: Float64Array, posed: Float64Array, triangles: Uint32Array): Uint8Array {
-  const moved = new Uint8Array(triangles.length / 3);
-  for (let t = 0; t < moved.length; t++) {
-    for (let c = 0; c < 3; c++) {
-      const v = triangles[3 * t + c];
-      if (Math.abs(posed[2 * v] - reference[2 * v]) + Math.abs(posed[2 * v + 1] - reference[2 * v + 1]) > MOVED) moved[t] = 1;
-    }
-  }
-  return moved;
-}
 
-/** One layer's triangles in priority order: mesh triangles first, then their skirts. */
-function layerTriangles(triangles: Uint32Array, owners: Uint32Array, moved: Uint8Array, meshTriangles: number, want: number): Uint32Array {
-  const out: number[] = [];
-  for (const skirt of [0, 1]) {
-    for (let t = 0; t < owners.length; t++) {
-      if (moved[owners[t]] !== want || Number(t >= meshTriangles) !== skirt) continue;
-      out.push(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
-    }
-  }
-  return Uint32Array.from(out);
-}
 
 /**
  * `above` over `below` per sample, box-filtered ss × ss in premultiplied alpha, over the background. The layers

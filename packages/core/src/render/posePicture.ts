@@ -5,6 +5,7 @@ import { pushPullFill } from './pushPullFill.ts';
 import { renderMesh } from './renderMesh.ts';
 import { skirtMesh } from './skirtMesh.ts';
 import { fillHiddenBody } from '../cuts/fillHiddenBody.ts';
+import { orderLayerTriangles, rankMovedTriangles } from './rankMovedTriangles.ts';
 
 /** Depth order of a posed mesh's parts (cuts: an arm drawn over the body), per triangle of the mesh. */
 export interface PoseDepth {
@@ -28,8 +29,9 @@ const SKIRT_MARGIN = CUTOUT_RADIUS + 1;
  *    push-pull): a transparent background stays transparent, paper stays paper where a limb moves away.
  * 3. The mesh, with a 2 px skirt along its boundary (the contour CDT runs through the centres of the
  *    boundary pixels and simplification cuts up to a pixel off, so alone it would cut edge pixels), is
- *    texture-mapped: the triangles that did not move into one layer, those that did (any vertex off its
- *    rest place) into another, each layer first-wins (mesh before skirt, so overlaps never blend twice);
+ *    texture-mapped: the triangles that did not move into one layer, those that did (a corner more than half a
+ *    pixel off its rest place, `rankMovedTriangles`) into another, each layer first-wins (mesh before skirt, so
+ *    overlaps never blend twice; the most moved first, so a limb turned across a body a solver nudged goes over it);
  *    the background, then the still layer, then the moved layer, are composited source-over, so a moved
  *    limb goes over the body. A moved part's hinge (the pivot's triangle) stretches.
  *
@@ -79,7 +81,7 @@ export function posePicture(picture: Picture, mask: Mask, rest: Float64Array, de
     const hidden = coverage(mesh.rest, ownedBy(mesh.triangles, mesh.owners, hides), width, height);
     fillHiddenBody(picture.data, [background, bodyTextured.data], width, height, hole, hidden);
   }
-  const moved = movedTriangles(rest, deformed, triangles);
+  const displacement = rankMovedTriangles(rest, deformed, triangles);
   const layers = depth?.layers ?? new Int32Array(triangles.length / 3);
   const none = new Uint8Array(triangles.length / 3);
   // Layer by layer, still parts then moved parts (then, within those, the cut parts), each drawn apart where the
@@ -88,7 +90,8 @@ export function posePicture(picture: Picture, mask: Mask, rest: Float64Array, de
     for (const layerMoved of [0, 1]) {
       for (const cutPart of hides ? [0, 1] : [0]) {
         const layer = { width, height, data: new Uint8ClampedArray(width * height * 4) };
-        const order = drawOrder(mesh.triangles, mesh.owners, moved, triangles.length / 3, layerMoved, layers, level, hides ?? none, cutPart);
+        const flags = hides ?? none;
+        const order = orderLayerTriangles(mesh.triangles, mesh.owners, triangles.length / 3, (o) => Number(displacement[o] > 0) === layerMoved && layers[o] === level && flags[o] === cutPart, displacement);
         if (order.length === 0) continue;
         renderMesh(cutPart ? textured : bodyTextured, mesh.rest, mesh.deformed, order, layer, new Uint8Array(width * height));
         compositeOver(background, layer.data);
@@ -111,34 +114,6 @@ function coverage(positions: Float64Array, triangles: Uint32Array, width: number
 function ownedBy(triangles: Uint32Array, owners: Uint32Array, flags: Uint8Array): Uint32Array {
   const out: number[] = [];
   for (let t = 0; t < owners.length; t++) if (flags[owners[t]]) out.push(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
-  return Uint32Array.from(out);
-}
-
-/** 0/1 per mesh triangle: 1 when one of its vertices is not at rest. */
-function movedTriangles(rest: Float64Array, deformed: Float64Array, triangles: Uint32Array): Uint8Array {
-  const moved = new Uint8Array(triangles.length / 3);
-  for (let t = 0; t < moved.length; t++) {
-    for (let k = 0; k < 3; k++) {
-      const v = triangles[3 * t + k];
-      if (rest[2 * v] !== deformed[2 * v] || rest[2 * v + 1] !== deformed[2 * v + 1]) moved[t] = 1;
-    }
-  }
-  return moved;
-}
-
-/** The triangles of one group (layer, moved or still, cut part or not) in priority order: mesh triangles, then their skirts. */
-function drawOrder(
-  triangles: Uint32Array, owners: Uint32Array, moved: Uint8Array, meshTriangles: number, wantMoved: number,
-  layers: Int32Array, level: number, hides: Uint8Array, wantHides: number,
-): Uint32Array {
-  const out: number[] = [];
-  for (const skirt of [false, true]) {
-    for (let t = 0; t < owners.length; t++) {
-      const o = owners[t];
-      if (moved[o] !== wantMoved || layers[o] !== level || hides[o] !== wantHides || (t >= meshTriangles) !== skirt) continue;
-      out.push(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
-    }
-  }
   return Uint32Array.from(out);
 }
 
