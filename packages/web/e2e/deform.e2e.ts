@@ -1,10 +1,10 @@
 // Deformation in the editor, in Debian's Chromium: FK over the bone hierarchy (the default jointed skin), IK, ARAP.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { writeFileSync } from 'node:fs';
+import { readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { editorSession, screenshotsDir } from './harness.ts';
-import { boxDifference, shoot } from './pixels.ts';
+import { dataDir, editorSession, screenshotsDir } from './harness.ts';
+import { boxDifference, pixel, shoot } from './pixels.ts';
 import { pageSteps, type P } from './pageSteps.ts';
 
 type Hone = {
@@ -26,7 +26,7 @@ const screenshots = screenshotsDir;
 let page: Page;
 const errors: string[] = [];
 const hone = <K extends keyof Hone>(key: K) => page.evaluate((k) => JSON.parse(JSON.stringify(window.__hone[k as keyof Hone] ?? null)), key) as Promise<Hone[K]>;
-const { toClient, skeleton, layers, frame, dragTo } = pageSteps(() => page);
+const { toClient, skeleton, layers, frame, dragTo, turn, openPng } = pageSteps(() => page);
 const dist = (a: P, b: P) => Math.hypot(a.x - b.x, a.y - b.y);
 
 /** The two-bone limb (base → elbow → hand) whose hand is farthest left or right: the sample's arms. */
@@ -187,6 +187,36 @@ describe('deformation', () => {
     await page.keyboard.press('Control+z');
     expect(await hone('pose')).toHaveLength(0);
     await page.keyboard.press('v');
+    expect(errors).toEqual([]);
+  });
+
+  it('a part turned across another is painted over it, as the export paints it: the most moved on top', async () => {
+    // char3's left leg (the bone from the branch point in its body to the knee) turned 90° clockwise lies across
+    // the body and the left arm. Painted in mesh order (as the editor did), 9 of the 49 ink vertices of the leg that moved showed their ink
+    // there; painted most-moved on top (`paintOrder`, as `renderFrame` exports it), 48.
+    await openPng('char3.png', readFileSync(resolve(dataDir, 'animated-drawings/characters/char3/texture.png')));
+    const sk = await skeleton();
+    const nearest = (x: number, y: number) => sk.joints.reduce((b, j, i) => (dist(j, { x, y }) < dist(sk.joints[b], { x, y }) ? i : b), 0);
+    const [hip, knee] = [sk.joints[nearest(293, 258)], sk.joints[nearest(188, 335)]];
+    expect(dist(hip, { x: 293, y: 258 }) + dist(knee, { x: 188, y: 335 })).toBeLessThan(4);
+    const rest = (await page.evaluate(() => window.__hone.deformed()))!;
+    const restShot = await shotWithout();
+    await turn({ x: hip.x + 0.7 * (knee.x - hip.x), y: hip.y + 0.7 * (knee.y - hip.y) }, 90);
+    expect((await hone('pose'))[0].angleDeg).toBeCloseTo(90, 0);
+    const posed = (await page.evaluate(() => window.__hone.deformed()))!;
+    const posedShot = await shotWithout();
+    const [o, u] = [await toClient({ x: 0, y: 0 }), await toClient({ x: 100, y: 0 })];
+    const client = (p: P) => ({ x: o.x + ((u.x - o.x) / 100) * p.x, y: o.y + ((u.x - o.x) / 100) * p.y });
+    const luma = (shot: Awaited<ReturnType<typeof shoot>>, p: P) => {
+      const [r, g, b] = pixel(shot, client(p).x, client(p).y);
+      return 0.299 * r + 0.587 * g + 0.114 * b;
+    };
+    // The leg's vertices on ink (its outline) that moved far: their ink must show where they went.
+    const ink = rest.map((_, v) => v).filter((v) => dist(rest[v], posed[v]) > 30 && luma(restShot, rest[v]) < 90);
+    const shown = ink.filter((v) => luma(posedShot, posed[v]) < 110);
+    console.log(`char3's leg turned 90°: ${shown.length} of ${ink.length} ink vertices show ink`);
+    expect(ink.length).toBeGreaterThan(30);
+    expect(shown.length / ink.length).toBeGreaterThan(0.9);
     expect(errors).toEqual([]);
   });
 });

@@ -7,7 +7,8 @@ import { toEditorError } from '../src/editor/PipelineService.ts';
 import { scaleRig } from '../src/worker/scaleRig.ts';
 import { buildRig } from '../../core/src/pipeline/buildRig.ts';
 import { armStroke, defaultArm, foldedArmDrawing, insideArm } from '../../core/test/cuts/foldedArmDrawing.ts';
-import { depthOrder } from '../src/tools/cut/depthOrder.ts';
+import { triangleLayers } from '../src/tools/cut/triangleLayers.ts';
+import { paintOrder } from '../src/render/paintOrder.ts';
 
 const flush = () => new Promise((r) => setTimeout(r, 0));
 const picture = foldedArmDrawing();
@@ -134,11 +135,10 @@ describe('the Cut tool', () => {
     expect(ed.movePartDepth(-1)).toBe(true);
     const back = ed.partLayers()!;
     for (const t of ed.lastPicked!.triangles) expect(back[t]).toBe(-1);
-    // Drawn in depth order, the part's triangles now come first.
-    const order = depthOrder(rig.mesh, back);
-    const first = new Set<string>();
-    for (let i = 0; i < ed.lastPicked!.triangles.length; i++) first.add(Array.from(order.subarray(3 * i, 3 * i + 3)).join());
-    for (const t of ed.lastPicked!.triangles) expect(first.has(Array.from(rig.mesh.triangles.subarray(3 * t, 3 * t + 3)).join())).toBe(true);
+    // Painted in depth order, the part's triangles now come first.
+    const order = paintOrder(triangleLayers(rig.mesh, back), rig.mesh.vertices, rig.mesh.vertices, rig.mesh.triangles);
+    const first = new Set(order.subarray(0, ed.lastPicked!.triangles.length));
+    for (const t of ed.lastPicked!.triangles) expect(first.has(t)).toBe(true);
     expect(ed.movePartDepth(1)).toBe(true);
     const raised = ed.partLayers()!;
     const inPart = new Set(ed.lastPicked!.triangles);

@@ -49,7 +49,7 @@ export function shownPoints(editor: Editor): PosedPoints | null {
   // back): showing it as is saves a sculpt and a skin solve per frame; the bones do not move.
   const draft = editor.draft;
   if (!editor.preview && draft?.type === 'arap' && draft.shape.length === d.mesh.vertices.length) {
-    return { vertices: draft.shape.subarray(0, 2 * d.cdtVertexCount), joints: base.joints, deformed: draft.shape };
+    return { vertices: draft.shape.subarray(0, 2 * d.cdtVertexCount), joints: base.joints, deformed: draft.shape, root: base.root };
   }
   return posePoints(rig, d, weightsOf(d, editor.deformMode), editor.withDraft()!);
 }

@@ -27,6 +27,8 @@ export interface PosedPoints {
   readonly joints: Float64Array;
   /** The deformation mesh's vertices: what the picture is drawn on. */
   readonly deformed: Float64Array;
+  /** The figure's own transform (the root part's, 6 numbers as `poseSkeleton` gives); absent: the identity. */
+  readonly root?: Float64Array;
 }
 
 /** The rest pose of a deformation. */
@@ -81,7 +83,8 @@ export function posePoints(rig: RigData, d: Deformation, weights: SkinWeights, p
   const jointed = weights === d.jointed ? d.jointedSkin : null;
   const sculpted = pose.rest === d.mesh.vertices ? undefined : pose.rest;
   const deformed = jointed ? poseJointedSkin(jointed, posed.transforms, out?.deformed, sculpted) : skinVertices(pose.rest, weights, posed.transforms, out?.deformed);
-  return { vertices: deformed.subarray(0, 2 * d.cdtVertexCount), joints: posed.joints, deformed };
+  const r = 6 * d.hierarchy.boneHead.length;
+  return { vertices: deformed.subarray(0, 2 * d.cdtVertexCount), joints: posed.joints, deformed, root: posed.transforms.slice(r, r + 6) };
 }
 
 const scratch = new WeakMap<Deformation, Float64Array>();

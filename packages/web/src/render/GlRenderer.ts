@@ -29,7 +29,7 @@ export class GlRenderer {
   private readonly program: WebGLProgram;
   private readonly uMap: WebGLUniformLocation;
   private readonly quad: { vao: WebGLVertexArrayObject; pos: WebGLBuffer };
-  private mesh: { vao: WebGLVertexArrayObject; pos: WebGLBuffer; count: number; scratch: Float32Array } | null = null;
+  private mesh: { vao: WebGLVertexArrayObject; pos: WebGLBuffer; index: WebGLBuffer; count: number; scratch: Float32Array; wound: Uint32Array; ordered: Uint32Array } | null = null;
   private picture: { source: TextureSource; tex: WebGLTexture } | null = null;
   private plate: { source: TextureSource; tex: WebGLTexture } | null = null;
   readonly maxTextureSize: number;
@@ -78,10 +78,31 @@ export class GlRenderer {
     const pos = this.attribute('aPos', scratch, gl.DYNAMIC_DRAW);
     this.attribute('aUv', uv, gl.STATIC_DRAW);
     const index = gl.createBuffer()!;
+    const wound = frontFacing(rest, triangles);
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, index);
-    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, frontFacing(rest, triangles), gl.STATIC_DRAW);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, wound, gl.DYNAMIC_DRAW);
     gl.bindVertexArray(null);
-    this.mesh = { vao, pos, count: triangles.length, scratch };
+    this.mesh = { vao, pos, index, count: triangles.length, scratch, wound, ordered: new Uint32Array(wound.length) };
+  }
+
+  /**
+   * Sets the order the mesh's triangles are painted in (later on top), e.g. `paintOrder`: ids into the triangles
+   * `setMesh` was given. Ignored when its length is not the mesh's triangle count.
+   */
+  setOrder(order: Uint32Array): void {
+    const m = this.mesh;
+    if (!m || 3 * order.length !== m.count) return;
+    for (let i = 0; i < order.length; i++) {
+      const t = 3 * order[i];
+      m.ordered[3 * i] = m.wound[t];
+      m.ordered[3 * i + 1] = m.wound[t + 1];
+      m.ordered[3 * i + 2] = m.wound[t + 2];
+    }
+    const gl = this.gl;
+    gl.bindVertexArray(m.vao);
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, m.index);
+    gl.bufferSubData(gl.ELEMENT_ARRAY_BUFFER, 0, m.ordered);
+    gl.bindVertexArray(null);
   }
 
   clearMesh(): void {

@@ -1,6 +1,7 @@
 import { Editor } from '../editor/Editor.ts';
 import { toEditorError } from '../editor/PipelineService.ts';
 import type { PictureInfo, RigData } from '../model/types.ts';
+import type { TriMesh } from '../../../core/src/types.ts';
 import type { DeformMode } from '../model/deformation.ts';
 import { bindPoints, placePoints } from '../model/barycentric.ts';
 import { GlRenderer, type TextureSource } from '../render/GlRenderer.ts';
@@ -23,7 +24,8 @@ import { drawSkeletonDraft } from '../tools/skeleton/drawSkeletonDraft.ts';
 import { installSkeletonChrome } from '../tools/skeleton/skeletonChrome.ts';
 import { installCutChrome } from '../tools/cut/cutChrome.ts';
 import { installPiecesChrome } from '../tools/pieces/piecesChrome.ts';
-import { depthOrder } from '../tools/cut/depthOrder.ts';
+import { triangleLayers } from '../tools/cut/triangleLayers.ts';
+import { paintOrder, paintScratch, underRoot, type PaintScratch } from '../render/paintOrder.ts';
 import { removeJoint, setRootEdit } from '../tools/skeleton/skeletonActions.ts';
 
 const paper: [number, number, number] = [247, 245, 240];
@@ -130,7 +132,9 @@ export class App {
     const frame = s.picture ?? (rig ? rig : null);
     const ed = this.editor;
     const points = ed.shown();
-    this.renderer.draw(this.view, this.dpr, frame, points?.deformed ?? (rig ? rig.mesh.vertices : null), paper);
+    const shownVertices = points?.deformed ?? (rig ? rig.mesh.vertices : null);
+    if (this.painted && shownVertices?.length === this.painted.mesh.vertices.length) this.paint(this.painted, shownVertices, points?.root);
+    this.renderer.draw(this.view, this.dpr, frame, shownVertices, paper);
     const axisPoints = rig && points && this.layers.axis && this.axisBinding
       ? placePoints(rig.mesh, this.axisBinding, rig.axis.vertices, points.vertices)
       : null;
@@ -205,12 +209,23 @@ export class App {
   /** Depth of the rig's parts (cut parts in front, Bring to front / Send back) last given to the renderer. */
   private shownLayers: Int32Array | null = null;
 
+  /** The mesh the picture is drawn on, its triangles' depth layers and scratch for ordering them each frame. */
+  private painted: { mesh: TriMesh; layerOf: Int32Array; reference: Float64Array; scratch: PaintScratch } | null = null;
+
   /** The picture is mapped on the refined deformation mesh (the CDT itself if that cannot be built), drawn in depth order. */
   private showDepth(rig: RigData): void {
     const d = this.editor.deformation();
     const mesh = d ? d.mesh : rig.mesh;
     this.shownLayers = this.editor.partLayers();
-    this.renderer.setMesh(mesh.vertices, depthOrder(mesh, this.shownLayers), rig.width, rig.height);
+    this.renderer.setMesh(mesh.vertices, mesh.triangles, rig.width, rig.height);
+    const layerOf = triangleLayers(mesh, this.shownLayers);
+    this.painted = { mesh, layerOf, reference: new Float64Array(mesh.vertices.length), scratch: paintScratch(mesh.vertices.length >> 1, layerOf.length) };
+  }
+
+  /** Orders the triangles for this frame as the export does (`paintOrder`): by layer, then the most moved on top. */
+  private paint(painted: NonNullable<App['painted']>, posed: Float64Array, root: Float64Array | undefined): void {
+    const { mesh, layerOf, reference, scratch } = painted;
+    this.renderer.setOrder(paintOrder(layerOf, underRoot(mesh.vertices, root, reference), posed, mesh.triangles, scratch));
   }
 
   /** A new rig (or picture) is shown: mesh, texture and plate change. */
@@ -219,6 +234,7 @@ export class App {
     this.fit();
     if (!rig || !picture) {
       this.renderer.clearMesh();
+      this.painted = null;
       this.renderer.setTextures(null, null);
       this.axisBinding = null;
       return;

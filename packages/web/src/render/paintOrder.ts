@@ -1,0 +1,76 @@
+import { MOVED_DISTANCE } from '../../../core/src/render/rankMovedTriangles.ts';
+
+/** Displacement buckets per layer: 0 for still, then quarter pixels up to 1024 px (farther ties). */
+const BUCKETS = 4096;
+
+/** Reusable arrays of {@link paintOrder} for one mesh (see `paintScratch`). */
+export interface PaintScratch {
+  readonly vertexMoved: Float64Array;
+  readonly keys: Uint32Array;
+  readonly order: Uint32Array;
+  starts: Uint32Array;
+}
+
+/** Scratch for painting a mesh of `vertexCount` vertices and `triangleCount` triangles every frame. */
+export function paintScratch(vertexCount: number, triangleCount: number): PaintScratch {
+  return { vertexMoved: new Float64Array(vertexCount), keys: new Uint32Array(triangleCount), order: new Uint32Array(triangleCount), starts: new Uint32Array(BUCKETS + 1) };
+}
+
+/**
+ * The posed mesh's triangles in painting order (drawn later = on top), the order the export draws them in
+ * (`renderFrame`, `rankMovedTriangles`): ascending depth layer; within a layer the still triangles (no corner more
+ * than `MOVED_DISTANCE` off its reference place), then the moved ones by ascending displacement of their farthest
+ * corner (to a quarter pixel), so a limb turned across the body goes over what barely moved; ties in mesh order.
+ * Before, the editor drew in mesh order alone, which could disagree with the export (char3's leg turned across its
+ * body: 9 of its 49 ink vertices showed). Run every frame, so a counting sort over scratch arrays: a comparison sort
+ * of 4.4k triangles took 0.5 ms.
+ * @param layerOf Per mesh triangle, its depth layer (`triangleLayers`): integers, a few distinct.
+ * @param reference Positions that count as not moved `[x0, y0, ...]`, image pixels: the rest mesh under the figure's own transform.
+ * @param posed Posed positions, same layout.
+ * @param triangles 3 vertex ids per triangle.
+ * @param scratch Optional `paintScratch` for this mesh: then its `order` is returned (valid until the next call).
+ * @returns Triangle ids in painting order.
+ */
+export function paintOrder(layerOf: Int32Array, reference: Float64Array, posed: Float64Array, triangles: Uint32Array, scratch: PaintScratch = paintScratch(reference.length >> 1, layerOf.length)): Uint32Array {
+  const count = layerOf.length;
+  const { vertexMoved, keys, order } = scratch;
+  for (let v = 0; v < vertexMoved.length; v++) {
+    const d = Math.abs(posed[2 * v] - reference[2 * v]) + Math.abs(posed[2 * v + 1] - reference[2 * v + 1]);
+    vertexMoved[v] = d > MOVED_DISTANCE ? d : 0;
+  }
+  let low = 0;
+  let high = 0;
+  for (let t = 0; t < count; t++) {
+    if (layerOf[t] < low) low = layerOf[t];
+    if (layerOf[t] > high) high = layerOf[t];
+  }
+  const size = (high - low + 1) * BUCKETS + 1;
+  if (scratch.starts.length < size) scratch.starts = new Uint32Array(size);
+  const starts = scratch.starts;
+  starts.fill(0, 0, size);
+  for (let t = 0; t < count; t++) {
+    const most = Math.max(vertexMoved[triangles[3 * t]], vertexMoved[triangles[3 * t + 1]], vertexMoved[triangles[3 * t + 2]]);
+    const key = (layerOf[t] - low) * BUCKETS + Math.min(BUCKETS - 1, Math.ceil(most * 4));
+    keys[t] = key;
+    starts[key + 1]++;
+  }
+  for (let k = 1; k < size; k++) starts[k] += starts[k - 1];
+  for (let t = 0; t < count; t++) order[starts[keys[t]]++] = t; // in mesh order within a bucket: stable
+  return order;
+}
+
+/**
+ * `rest` under the 2×3 affine `root` (canvas `setTransform` layout: x' = a·x + c·y + e, y' = b·x + d·y + f).
+ * @param rest Positions `[x0, y0, ...]`, image pixels.
+ * @param root 6 numbers, or undefined for the identity (then `rest` itself is returned).
+ * @param out Optional result of `rest.length`.
+ * @returns The transformed positions.
+ */
+export function underRoot(rest: Float64Array, root: ArrayLike<number> | undefined, out: Float64Array = new Float64Array(rest.length)): Float64Array {
+  if (!root) return rest;
+  for (let i = 0; i < rest.length; i += 2) {
+    out[i] = root[0] * rest[i] + root[2] * rest[i + 1] + root[4];
+    out[i + 1] = root[1] * rest[i] + root[3] * rest[i + 1] + root[5];
+  }
+  return out;
+}
