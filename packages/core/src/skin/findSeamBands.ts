@@ -2,6 +2,8 @@ import FlatQueue from 'flatqueue';
 import type { TriMesh } from '../types.ts';
 import type { BoneHierarchy } from '../hierarchy/buildBoneHierarchy.ts';
 import { vertexAdjacency } from '../math/vertexAdjacency.ts';
+import { spreadEdgeDistances } from '../math/spreadEdgeDistances.ts';
+import { isAncestorPart } from '../hierarchy/isAncestorPart.ts';
 
 /** Options of {@link findSeamBands}. */
 export interface SeamBandOptions {
@@ -28,7 +30,7 @@ export interface SeamBandOptions {
  * vertex is under that seam's reach, and under `depthShare` (`endDepthShare` at a limb's end) of its own part's
  * depth, so that every part keeps a core that follows its bone exactly. Why two shares: the wider a band, the
  * fewer triangles fold where a limb turned about a pivot deep in the body presses into it (single bones at ±45°
- * and ±90° on the shared characters, ARAP alone before `untangleTriangles`: 3,316 folded at 0.5 and 0.5, 1,260 at 1
+ * and ±90° on the shared characters, ARAP alone before `untangleTriangles` and `settleStillSeams`: 3,316 folded at 0.5 and 0.5, 1,260 at 1
  * and 1); but a hand wholly in a band lags its bone (up to 56 % of its travel at 1 and 1). With 1 and 0.5:
  * 1,376 folded (203 untangled), ends lag 0.7 % of their travel on the mean, 14 % at most (spikeMan's foot,
  * 7 px). Seams between parts that are not parent and child (a hand touching a leg) take the narrower reach of
@@ -52,8 +54,8 @@ export function findSeamBands(mesh: TriMesh, labels: Int32Array, hierarchy: Bone
   const { starts, others } = vertexAdjacency(triangles, vertexCount);
   // The hinge seam's bone of two touching labels: the deeper one when one holds the other, else -2 (a contact).
   const hingeOf = (a: number, b: number): number => {
-    if (ancestorOf(hierarchy, a, b)) return b;
-    if (ancestorOf(hierarchy, b, a)) return a;
+    if (isAncestorPart(hierarchy.boneParent, a, b)) return b;
+    if (isAncestorPart(hierarchy.boneParent, b, a)) return a;
     return -2;
   };
   // Per bone, the farthest apart two of its hinge seam's vertices lie: twice the limb's half-width there.
@@ -95,20 +97,7 @@ export function findSeamBands(mesh: TriMesh, labels: Int32Array, hierarchy: Bone
     sourceReach[v] = best;
     queue.push(v, 0);
   }
-  while (queue.length > 0) {
-    const d = queue.peekValue()!;
-    const v = queue.pop()!;
-    if (d > distance[v]) continue;
-    for (let p = starts[v]; p < starts[v + 1]; p++) {
-      const u = others[p];
-      const next = d + Math.hypot(vertices[2 * u] - vertices[2 * v], vertices[2 * u + 1] - vertices[2 * v + 1]);
-      if (next < distance[u]) {
-        distance[u] = next;
-        sourceReach[u] = sourceReach[v];
-        queue.push(u, next);
-      }
-    }
-  }
+  spreadEdgeDistances(vertices, starts, others, distance, queue, Infinity, (to, from) => (sourceReach[to] = sourceReach[from]));
   // Each part's depth: its vertex farthest from any seam.
   const partDepth = new Float64Array(boneCount + 1);
   for (let v = 0; v < vertexCount; v++) {
@@ -125,12 +114,4 @@ export function findSeamBands(mesh: TriMesh, labels: Int32Array, hierarchy: Bone
     if (distance[v] < sourceReach[v] && distance[v] < (leaf[slot] ? endDepthShare : depthShare) * partDepth[slot]) bands[v] = 1;
   }
   return bands;
-}
-
-/** True when bone `a` (or the root part, -1) holds label `b` below it: a is b's strict ancestor. */
-function ancestorOf(hierarchy: BoneHierarchy, a: number, b: number): boolean {
-  if (b < 0 || a === b) return false;
-  if (a < 0) return true;
-  for (let k = hierarchy.boneParent[b]; k >= 0; k = hierarchy.boneParent[k]) if (k === a) return true;
-  return false;
 }

@@ -2,12 +2,14 @@ import type { BoneTransforms } from '../types.ts';
 import { HoneError } from '../errors.ts';
 import { solveArap } from '../arap/solveArap.ts';
 import { untangleTriangles } from './untangleTriangles.ts';
+import { settleStillSeams } from './settleStillSeams.ts';
 import type { JointedSkin } from './precomputeJointedSkin.ts';
 
 /**
  * Poses a jointed skin: each pinned vertex goes where its bone's transform takes its rest position, and the seam
- * bands are solved by ARAP between them (`solveArap`), and band triangles ARAP folded are unfolded where moving
- * band vertices can (`untangleTriangles`; the pins never move). At rest it returns the rest shape exactly.
+ * bands are solved by ARAP between them (`solveArap`), band vertices far from every seam that bends in the pose
+ * go back with their parts (`settleStillSeams`), and band triangles folded are unfolded where moving band vertices
+ * can (`untangleTriangles`; the pins never move). At rest it returns the rest shape exactly.
  *
  * With `sculpted` (a rest shape an ARAP edit or keyed pins sculpted, see `sculptJointedRest`), each vertex also
  * carries its sculpt, p − rest, turned and scaled by its part's transform: the sculpt moves with the bones and
@@ -30,8 +32,8 @@ export function poseJointedSkin(skin: JointedSkin, transforms: BoneTransforms, o
 
 /**
  * The ARAP step of `poseJointedSkin` alone: each pinned vertex where its bone's transform takes its rest position,
- * the seam bands solved between them, before any sculpt is carried or any fold untangled (what `sculptJointedRest`
- * inverts against).
+ * the seam bands solved between them and settled where no seam near them bends (`settleStillSeams`), before any
+ * sculpt is carried or any fold untangled (what `sculptJointedRest` inverts against).
  * @param skin From `precomputeJointedSkin`.
  * @param transforms Per bone, then the root, 6 numbers each (`poseSkeleton`).
  * @param out Optional result of the mesh's vertex length.
@@ -50,7 +52,9 @@ export function solveJointedSeams(skin: JointedSkin, transforms: BoneTransforms,
     targets[2 * i] = transforms[m] * x + transforms[m + 2] * y + transforms[m + 4];
     targets[2 * i + 1] = transforms[m + 1] * x + transforms[m + 3] * y + transforms[m + 5];
   }
-  return solveArap(skin.arap, targets, out);
+  const solved = solveArap(skin.arap, targets, out);
+  settleStillSeams(skin.seams, labels, boneCount, rest, transforms, solved);
+  return solved;
 }
 
 /** Adds to `result` each vertex's sculpt (sculpted − rest), turned and scaled by its part's transform. */

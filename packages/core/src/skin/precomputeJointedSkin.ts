@@ -7,6 +7,8 @@ import { precomputeArap } from '../arap/precomputeArap.ts';
 import { labelSkinParts } from './labelSkinParts.ts';
 import { findSeamBands, type SeamBandOptions } from './findSeamBands.ts';
 import { precomputeUntangling, type Untangling } from './untangleTriangles.ts';
+import { measureSeamDistances, type SeamDistances } from './measureSeamDistances.ts';
+import { BLEND_END } from './settleStillSeams.ts';
 
 /** A jointed skin: rigid part cores pinned to their bones, the seam bands between them bent by ARAP. */
 export interface JointedSkin {
@@ -24,6 +26,8 @@ export interface JointedSkin {
   readonly targets: Float64Array;
   /** For unfolding what ARAP folds (`untangleTriangles`): the band vertices may move. */
   readonly untangling: Untangling;
+  /** The seams and the band vertices' distances from them (`settleStillSeams`: bands far from a bent seam go with their parts). */
+  readonly seams: SeamDistances;
 }
 
 /**
@@ -35,17 +39,18 @@ export interface JointedSkin {
  * limb takes only part of its bone's turn, or none (char1's arms). Here each part's core follows its bone exactly
  * (as the paper's rigid parts do) and the seam does not tear (as rigid parts do): the band between the cores is
  * solved each frame. The pins do not change with the pose, so the systems are factored once, here; each frame
- * is one `solveArap` (two back-substitutions), then `untangleTriangles` on the band vertices: ARAP does not
- * guarantee against folds, and where a limb turned about a pivot deep in the body presses into it, band triangles
- * fold. Over every single-bone turn by ±45° and ±90° of the shared characters: 1,376 folded triangles from ARAP,
- * 203 once untangled, against the rigid parts' 5,634; the smooth skin folds none but carries 19 of the 63 limb
- * ends with its bone, this skin all 63.
+ * is one `solveArap` (two back-substitutions), `settleStillSeams` (band vertices far from every seam that bends go
+ * with their parts: ARAP alone bent the next joint's band too), then `untangleTriangles` on the band vertices: ARAP
+ * does not guarantee against folds, and where a limb turned about a pivot deep in the body presses into it, band
+ * triangles fold. Over every single-bone turn by ±45° and ±90° of the shared characters: 207 folded triangles once
+ * untangled, against the rigid parts' 5,634; the smooth skin folds none but carries 19 of the 63 limb ends with
+ * its bone, this skin all 63.
  * @param mesh The deformation mesh (`refineMesh` of `cdt`), image pixels.
  * @param cdt The contour CDT the skeleton was built on.
  * @param skeleton The skeleton (joints in image pixels, origin top-left, y down).
  * @param hierarchy From `buildBoneHierarchy` on `skeleton`.
  * @param options The bands' reach (`findSeamBands`).
- * @returns The labels, bands, pins, factored systems, untangling and a scratch for the pins' targets.
+ * @returns The labels, bands, pins, factored systems, untangling, seam distances and a scratch for the pins' targets.
  * @throws HoneError `BAD_ARGUMENT` from `labelSkinParts` (a mesh not linked to `cdt`) or `precomputeArap` (a
  *   mesh piece with fewer than two pins, a singular system).
  * @example const skin = precomputeJointedSkin(deformation, rig.mesh, rig.skeleton, hierarchy); poseJointedSkin(skin, transforms)
@@ -73,5 +78,7 @@ export function precomputeJointedSkinOfParts(mesh: DeformationMesh, labels: Int3
   for (let v = 0; v < labels.length; v++) if (!bands[v]) pinList.push(v);
   const pins = Int32Array.from(pinList);
   const untangling = precomputeUntangling(mesh.triangles, mesh.vertices, bands);
-  return { labels, bands, pins, boneCount, arap: precomputeArap(mesh, pins), targets: new Float64Array(2 * pins.length), untangling };
+  // Distances past BLEND_END reaches are not needed: there a band vertex goes with its part.
+  const seams = measureSeamDistances(mesh, labels, bands, hierarchy, options.reach ?? 1.5, (options.minReach ?? 2) * mesh.spacing, BLEND_END);
+  return { labels, bands, pins, boneCount, arap: precomputeArap(mesh, pins), targets: new Float64Array(2 * pins.length), untangling, seams };
 }

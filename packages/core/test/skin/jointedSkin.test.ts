@@ -13,6 +13,7 @@ import { characterNames, loadCharacter, type Character } from './characters.ts';
 import { follow, limbBones, distanceToContour } from './follow.ts';
 import FlatQueue from 'flatqueue';
 import { vertexAdjacency } from '../../src/math/vertexAdjacency.ts';
+import { spreadEdgeDistances } from '../../src/math/spreadEdgeDistances.ts';
 
 /** Triangles whose posed signed area is not positive (the mesh's rest orientation). */
 function invertedCount(triangles: Uint32Array, p: Float64Array): number {
@@ -94,19 +95,7 @@ function seamDistance(c: Character & { jointed: JointedSkin }, inside: (label: n
   }
   let span = 0;
   for (const a of seam) for (const b of seam) span = Math.max(span, Math.hypot(vertices[2 * a] - vertices[2 * b], vertices[2 * a + 1] - vertices[2 * b + 1]));
-  while (queue.length > 0) {
-    const d = queue.peekValue()!;
-    const v = queue.pop()!;
-    if (d > distance[v]) continue;
-    for (let p = starts[v]; p < starts[v + 1]; p++) {
-      const u = others[p];
-      const next = d + Math.hypot(vertices[2 * u] - vertices[2 * v], vertices[2 * u + 1] - vertices[2 * v + 1]);
-      if (next < distance[u]) {
-        distance[u] = next;
-        queue.push(u, next);
-      }
-    }
-  }
+  spreadEdgeDistances(vertices, starts, others, distance, queue);
   return { distance, reach: Math.max(2 * spacing, (1.5 * span) / 2) };
 }
 
@@ -217,7 +206,7 @@ describe('jointed skin on every shared character', () => {
       }
     }
     console.log(`every limb at ±90°: ${turns} turns; ARAP alone folds ${arapFolds} triangles in ${arapTurns} turns, untangled ${untangledFolds} in ${untangledTurns}`);
-    // Measured: 595 in 102 of 126 turns, then 79 in 26.
+    // Measured: 615 in 102 of 126 turns, then 82 in 26 (595 and 79 before `settleStillSeams`).
     expect(untangledFolds).toBeLessThan(arapFolds / 5);
     expect(untangledTurns).toBeLessThan(arapTurns / 3);
   });
@@ -251,13 +240,13 @@ describe('jointed skin on every shared character', () => {
       }
     }
     console.log(`every limb at ±90°, beyond its joint's blend band: the jointed skin moves a point over 2 px in ${jointedOver} of ${turns} turns (at most ${worst.toFixed(1)} px), the smooth skin in ${smoothOver}`);
-    // The issue's bound (2 px outside the limb and a blend band at its joint) holds for the smooth skin in every turn.
-    // The jointed skin's wide bands, which keep its folds down, run into the next joint's band and bend it too:
-    // measured 22 of 126 turns, 15.6 px at most. Bands kept apart (each joint's band pinned where it meets another's)
-    // moved nothing there, but folded 495 triangles in 100 turns against 79 in 26 (one-off).
+    // The issue's bound: 2 px outside the limb and a blend band at its joint. The smooth skin meets it in every turn.
+    // The jointed skin's wide bands, which keep its folds down, run into the next joint's band, and ARAP bent that one
+    // too: 22 of 126 turns, up to 15.6 px, before `settleStillSeams` put band vertices far from every bent seam back on
+    // their parts (now none; the folds went from 79 to 82). Bands kept apart instead (each joint's band pinned where it
+    // meets another's) moved nothing there either, but folded 495 triangles in 100 turns (one-off).
     expect(smoothOver).toBe(0);
-    expect(jointedOver).toBeLessThan(turns / 5);
-    expect(worst).toBeLessThan(20);
+    expect(jointedOver).toBe(0);
   });
 
   it('nothing outside the turned part and its seam bands moves', () => {
