@@ -26,6 +26,11 @@ export async function runBench(args: string[], out: Output): Promise<void> {
   out.stdout(`${JSON.stringify({ node: process.version, runs, results }, null, 2)}\n`);
 }
 
+/** Least warm-up before measuring, milliseconds. */
+const WARM_UP_MS = 500;
+/** Most warm-up runs (a large photo takes a few hundred milliseconds each). */
+const MAX_WARM_UP_RUNS = 30;
+
 async function benchOne(file: string, runs: number, options: ReturnType<typeof rigOptionsFrom>): Promise<BenchResult> {
   const bytes = await readBytes(file);
   const decode: number[] = [];
@@ -37,8 +42,11 @@ async function benchOne(file: string, runs: number, options: ReturnType<typeof r
   }
   const stages: Record<keyof RigTimings | 'total', number[]> = { mask: [], contour: [], triangulate: [], axis: [], skeleton: [], total: [] };
   const timings: RigTimings = { mask: 0, contour: 0, triangulate: 0, axis: 0, skeleton: 0 };
-  let rig = buildRig(picture, options); // warm-up: lets the JIT compile before measuring
-  for (let i = 0; i < 3; i++) buildRig(picture, options);
+  // Warm-up: lets the JIT compile before measuring, at least 4 runs and half a second (4 runs left the first
+  // 1024² silhouette of a process still compiling: its median came out 0.5–1 ms above the same picture's later).
+  let rig = buildRig(picture, options);
+  const warmUntil = performance.now() + WARM_UP_MS;
+  for (let i = 1; i < 4 || (i < MAX_WARM_UP_RUNS && performance.now() < warmUntil); i++) buildRig(picture, options);
   for (let i = 0; i < runs; i++) {
     const start = performance.now();
     rig = buildRig(picture, options, timings);
