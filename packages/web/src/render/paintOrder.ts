@@ -24,7 +24,7 @@ export function paintScratch(vertexCount: number, triangleCount: number): PaintS
  * Before, the editor drew in mesh order alone, which could disagree with the export (char3's leg turned across its
  * body: 9 of its 49 ink vertices showed). Run every frame, so a counting sort over scratch arrays: a comparison sort
  * of 4.4k triangles took 0.5 ms.
- * @param layerOf Per mesh triangle, its depth layer (`triangleLayers`): integers, a few distinct.
+ * @param layerOf Per mesh triangle, its depth layer (`triangleLayers`, renumbered by `rankLayers`): integers, a few distinct.
  * @param reference Positions that count as not moved `[x0, y0, ...]`, image pixels: the rest mesh under the figure's own transform.
  * @param posed Posed positions, same layout.
  * @param triangles 3 vertex ids per triangle.
@@ -57,6 +57,18 @@ export function paintOrder(layerOf: Int32Array, reference: Float64Array, posed: 
   for (let k = 1; k < size; k++) starts[k] += starts[k - 1];
   for (let t = 0; t < count; t++) order[starts[keys[t]]++] = t; // in mesh order within a bucket: stable
   return order;
+}
+
+/**
+ * Depth layers renumbered 0, 1, … in their order, so that `paintOrder`'s buckets grow with the count of distinct
+ * layers, not with their span (Bring to front pressed again and again raises a part's layer each time).
+ * @param layerOf Per triangle, its layer (any integers).
+ * @returns Per triangle, the rank of its layer among the distinct layers (a new array).
+ */
+export function rankLayers(layerOf: Int32Array): Int32Array {
+  const distinct = [...new Set(layerOf)].sort((a, b) => a - b);
+  const rank = new Map(distinct.map((layer, i) => [layer, i]));
+  return Int32Array.from(layerOf, (layer) => rank.get(layer)!);
 }
 
 /**

@@ -25,7 +25,7 @@ import { installSkeletonChrome } from '../tools/skeleton/skeletonChrome.ts';
 import { installCutChrome } from '../tools/cut/cutChrome.ts';
 import { installPiecesChrome } from '../tools/pieces/piecesChrome.ts';
 import { triangleLayers } from '../tools/cut/triangleLayers.ts';
-import { paintOrder, paintScratch, underRoot, type PaintScratch } from '../render/paintOrder.ts';
+import { paintOrder, paintScratch, rankLayers, underRoot, type PaintScratch } from '../render/paintOrder.ts';
 import { removeJoint, setRootEdit } from '../tools/skeleton/skeletonActions.ts';
 
 const paper: [number, number, number] = [247, 245, 240];
@@ -218,7 +218,7 @@ export class App {
     const mesh = d ? d.mesh : rig.mesh;
     this.shownLayers = this.editor.partLayers();
     this.renderer.setMesh(mesh.vertices, mesh.triangles, rig.width, rig.height);
-    const layerOf = triangleLayers(mesh, this.shownLayers);
+    const layerOf = rankLayers(triangleLayers(mesh, this.shownLayers));
     this.painted = { mesh, layerOf, reference: new Float64Array(mesh.vertices.length), scratch: paintScratch(mesh.vertices.length >> 1, layerOf.length) };
   }
 
