@@ -81,7 +81,8 @@ export function measureSeamDistances(mesh: TriMesh, labels: Int32Array, bands: U
         span = Math.max(span, Math.hypot(vertices[2 * side[i]] - vertices[2 * side[j]], vertices[2 * side[i] + 1] - vertices[2 * side[j] + 1]));
       }
     }
-    reaches[s] = Math.max(minReach, (reach * span) / 2);
+    // Never 0 (a one-vertex seam with no least reach): its own vertices then lie at 0 reaches, the rest at Infinity.
+    reaches[s] = Math.max(minReach, (reach * span) / 2, Number.MIN_VALUE);
     distance.fill(Infinity);
     const limit = within * reaches[s];
     for (const v of seam) {
