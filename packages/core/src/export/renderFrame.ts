@@ -2,7 +2,8 @@ import type { Picture } from '../types.ts';
 import { HoneError } from '../errors.ts';
 import { renderMesh } from '../render/renderMesh.ts';
 import { skirtMesh } from '../render/skirtMesh.ts';
-import { orderLayerTriangles, rankMovedTriangles } from '../render/rankMovedTriangles.ts';
+import { rankMovedTriangles } from '../render/rankMovedTriangles.ts';
+import { orderLayerTriangles } from '../render/orderLayerTriangles.ts';
 import type { FrameLayout } from './fitLayout.ts';
 
 /** An opaque background colour `[r, g, b]` (0–255), or transparent. */

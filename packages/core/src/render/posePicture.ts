@@ -5,7 +5,8 @@ import { pushPullFill } from './pushPullFill.ts';
 import { renderMesh } from './renderMesh.ts';
 import { skirtMesh } from './skirtMesh.ts';
 import { fillHiddenBody } from '../cuts/fillHiddenBody.ts';
-import { orderLayerTriangles, rankMovedTriangles } from './rankMovedTriangles.ts';
+import { rankMovedTriangles } from './rankMovedTriangles.ts';
+import { orderLayerTriangles } from './orderLayerTriangles.ts';
 
 /** Depth order of a posed mesh's parts (cuts: an arm drawn over the body), per triangle of the mesh. */
 export interface PoseDepth {
@@ -83,14 +84,13 @@ export function posePicture(picture: Picture, mask: Mask, rest: Float64Array, de
   }
   const displacement = rankMovedTriangles(rest, deformed, triangles);
   const layers = depth?.layers ?? new Int32Array(triangles.length / 3);
-  const none = new Uint8Array(triangles.length / 3);
+  const flags = hides ?? new Uint8Array(triangles.length / 3);
   // Layer by layer, still parts then moved parts (then, within those, the cut parts), each drawn apart where the
   // first triangle to reach a pixel wins (mesh before skirt): overlaps never blend twice, a moved limb goes over the body.
   for (const level of [...new Set(layers)].sort((a, b) => a - b)) {
     for (const layerMoved of [0, 1]) {
       for (const cutPart of hides ? [0, 1] : [0]) {
         const layer = { width, height, data: new Uint8ClampedArray(width * height * 4) };
-        const flags = hides ?? none;
         const order = orderLayerTriangles(mesh.triangles, mesh.owners, triangles.length / 3, (o) => Number(displacement[o] > 0) === layerMoved && layers[o] === level && flags[o] === cutPart, displacement);
         if (order.length === 0) continue;
         renderMesh(cutPart ? textured : bodyTextured, mesh.rest, mesh.deformed, order, layer, new Uint8Array(width * height));

@@ -13,11 +13,12 @@ export const MOVED_DISTANCE = 0.5;
  *   mesh under the figure's own transform).
  * @param posed Posed positions, same layout.
  * @param triangles 3 vertex ids per triangle.
+ * @param out Optional result of one number per triangle (no allocation when given; the editor ranks every frame).
  * @returns Per triangle, its displacement in pixels (0: still).
  * @example const moved = rankMovedTriangles(mesh.vertices, posed, mesh.triangles)
  */
-export function rankMovedTriangles(reference: Float64Array, posed: Float64Array, triangles: Uint32Array): Float64Array {
-  const moved = new Float64Array(triangles.length / 3);
+export function rankMovedTriangles(reference: Float64Array, posed: Float64Array, triangles: Uint32Array, out?: Float64Array): Float64Array {
+  const moved = out ?? new Float64Array(triangles.length / 3);
   for (let t = 0; t < moved.length; t++) {
     let most = 0;
     for (let k = 0; k < 3; k++) {
@@ -28,24 +29,4 @@ export function rankMovedTriangles(reference: Float64Array, posed: Float64Array,
     moved[t] = most > MOVED_DISTANCE ? most : 0;
   }
   return moved;
-}
-
-/**
- * The triangles of a skirted mesh (see `skirtMesh`) in first-wins drawing order for one layer: the mesh's own
- * triangles before every skirt triangle (so overlaps never blend twice), each group by descending displacement of
- * its owner (the most moved wins), ties in mesh order.
- * @param triangles The skirted mesh's triangles, 3 vertex ids each: the mesh's own first, then the skirts.
- * @param owners Per skirted triangle, the mesh triangle it belongs to.
- * @param meshTriangles How many of `triangles` are the mesh's own.
- * @param include Per mesh triangle, whether this layer draws it.
- * @param displacement Per mesh triangle, from {@link rankMovedTriangles}.
- * @returns The chosen triangles' vertex ids, 3 each, in drawing order.
- */
-export function orderLayerTriangles(triangles: Uint32Array, owners: Uint32Array, meshTriangles: number, include: (meshTriangle: number) => boolean, displacement: Float64Array): Uint32Array {
-  const chosen: number[] = [];
-  for (let t = 0; t < owners.length; t++) if (include(owners[t])) chosen.push(t);
-  chosen.sort((a, b) => Number(a >= meshTriangles) - Number(b >= meshTriangles) || displacement[owners[b]] - displacement[owners[a]] || a - b);
-  const out = new Uint32Array(3 * chosen.length);
-  chosen.forEach((t, i) => out.set(triangles.subarray(3 * t, 3 * t + 3), 3 * i));
-  return out;
 }

@@ -1,19 +1,19 @@
-import { MOVED_DISTANCE } from '../../../core/src/render/rankMovedTriangles.ts';
+import { rankMovedTriangles } from '../../../core/src/render/rankMovedTriangles.ts';
 
 /** Displacement buckets per layer: 0 for still, then quarter pixels up to 1024 px (farther ties). */
 const BUCKETS = 4096;
 
 /** Reusable arrays of {@link paintOrder} for one mesh (see `paintScratch`). */
 export interface PaintScratch {
-  readonly vertexMoved: Float64Array;
+  readonly displacement: Float64Array;
   readonly keys: Uint32Array;
   readonly order: Uint32Array;
   starts: Uint32Array;
 }
 
-/** Scratch for painting a mesh of `vertexCount` vertices and `triangleCount` triangles every frame. */
-export function paintScratch(vertexCount: number, triangleCount: number): PaintScratch {
-  return { vertexMoved: new Float64Array(vertexCount), keys: new Uint32Array(triangleCount), order: new Uint32Array(triangleCount), starts: new Uint32Array(BUCKETS + 1) };
+/** Scratch for painting a mesh of `triangleCount` triangles every frame. */
+export function paintScratch(triangleCount: number): PaintScratch {
+  return { displacement: new Float64Array(triangleCount), keys: new Uint32Array(triangleCount), order: new Uint32Array(triangleCount), starts: new Uint32Array(BUCKETS + 1) };
 }
 
 /**
@@ -31,13 +31,10 @@ export function paintScratch(vertexCount: number, triangleCount: number): PaintS
  * @param scratch Optional `paintScratch` for this mesh: then its `order` is returned (valid until the next call).
  * @returns Triangle ids in painting order.
  */
-export function paintOrder(layerOf: Int32Array, reference: Float64Array, posed: Float64Array, triangles: Uint32Array, scratch: PaintScratch = paintScratch(reference.length >> 1, layerOf.length)): Uint32Array {
+export function paintOrder(layerOf: Int32Array, reference: Float64Array, posed: Float64Array, triangles: Uint32Array, scratch: PaintScratch = paintScratch(layerOf.length)): Uint32Array {
   const count = layerOf.length;
-  const { vertexMoved, keys, order } = scratch;
-  for (let v = 0; v < vertexMoved.length; v++) {
-    const d = Math.abs(posed[2 * v] - reference[2 * v]) + Math.abs(posed[2 * v + 1] - reference[2 * v + 1]);
-    vertexMoved[v] = d > MOVED_DISTANCE ? d : 0;
-  }
+  const { keys, order } = scratch;
+  const displacement = rankMovedTriangles(reference, posed, triangles, scratch.displacement);
   let low = 0;
   let high = 0;
   for (let t = 0; t < count; t++) {
@@ -49,8 +46,7 @@ export function paintOrder(layerOf: Int32Array, reference: Float64Array, posed: 
   const starts = scratch.starts;
   starts.fill(0, 0, size);
   for (let t = 0; t < count; t++) {
-    const most = Math.max(vertexMoved[triangles[3 * t]], vertexMoved[triangles[3 * t + 1]], vertexMoved[triangles[3 * t + 2]]);
-    const key = (layerOf[t] - low) * BUCKETS + Math.min(BUCKETS - 1, Math.ceil(most * 4));
+    const key = (layerOf[t] - low) * BUCKETS + Math.min(BUCKETS - 1, Math.ceil(displacement[t] * 4));
     keys[t] = key;
     starts[key + 1]++;
   }

@@ -219,7 +219,7 @@ export class App {
     this.shownLayers = this.editor.partLayers();
     this.renderer.setMesh(mesh.vertices, mesh.triangles, rig.width, rig.height);
     const layerOf = rankLayers(triangleLayers(mesh, this.shownLayers));
-    this.painted = { mesh, layerOf, reference: new Float64Array(mesh.vertices.length), scratch: paintScratch(mesh.vertices.length >> 1, layerOf.length) };
+    this.painted = { mesh, layerOf, reference: new Float64Array(mesh.vertices.length), scratch: paintScratch(layerOf.length) };
   }
 
   /** Orders the triangles for this frame as the export does (`paintOrder`): by layer, then the most moved on top. */
