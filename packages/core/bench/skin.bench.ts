@@ -1,6 +1,7 @@
 // Bench: skinning at 20k vertices (by angle, as the smooth skin does, and as plain linear blend skinning) and skinning-weight computation at 5k, on char1; the jointed skin's
 // precomputation (labels, bands, ARAP factorisation) and frame (poseSkeleton + poseJointedSkin) at 2.5k (the editor's
-// mesh), 5k and 20k, with LBS on the same mesh in the same run as the baseline of its frame ratio.
+// mesh), 5k and 20k, with LBS on the same mesh in the same run as the baseline of its frame ratio; and the jointed
+// frames that fold (char1's bones at ±90°), against ARAP's solve alone.
 // Run: npx tsx packages/core/bench/skin.bench.ts  (prints JSON; milliseconds, medians)
 import sharp from 'sharp';
 import { readFileSync } from 'node:fs';
@@ -13,7 +14,9 @@ import { poseSkeleton } from '../src/hierarchy/poseSkeleton.ts';
 import { computeSkinWeights } from '../src/skin/computeSkinWeights.ts';
 import { skinVertices } from '../src/skin/skinVertices.ts';
 import { precomputeJointedSkin } from '../src/skin/precomputeJointedSkin.ts';
-import { poseJointedSkin } from '../src/skin/poseJointedSkin.ts';
+import { poseJointedSkin, solveJointedSeams } from '../src/skin/poseJointedSkin.ts';
+import { prepareDeformation } from '../src/posing/prepareDeformation.ts';
+import { foldedTriangles } from '../src/export/foldedTriangles.ts';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const path = resolve(here, '../../../../shared/data/animated-drawings/characters/char1/texture.png');
@@ -103,6 +106,57 @@ function jointedOn(target: number) {
 }
 const jointed = [2500, 5000, 20000].map(jointedOn);
 
+/**
+ * Frames that fold: every bone of char1 alone at ±90° on the editor's mesh, where ARAP's solve folds triangles,
+ * posed whole (ARAP, settling, untangling: local moves, then `smoothOutFolds` where folds are left), against ARAP's
+ * solve and settling alone in the same run (the baseline: what each frame costs anyway). Best of 5 per turn.
+ */
+function foldingFrames() {
+  const deformation = prepareDeformation(rig);
+  const skin = precomputeJointedSkin(deformation.mesh, rig.mesh, rig.skeleton, deformation.hierarchy);
+  const turned = new Float64Array(deformation.hierarchy.boneHead.length);
+  const result = new Float64Array(deformation.mesh.vertices.length);
+  const whole: number[] = [];
+  const alone: number[] = [];
+  let arapFolds = 0;
+  let folds = 0;
+  for (let k = 0; k < turned.length; k++) {
+    for (const angle of [Math.PI / 2, -Math.PI / 2]) {
+      turned.fill(0);
+      turned[k] = angle;
+      const { transforms } = poseSkeleton(deformation.hierarchy, rig.skeleton.joints, { angles: turned });
+      const folded = foldedTriangles(deformation.mesh, solveJointedSeams(skin, transforms, result), Number.MIN_VALUE);
+      if (folded === 0) continue;
+      arapFolds += folded;
+      let best = Infinity;
+      let bestAlone = Infinity;
+      for (let i = 0; i < 5; i++) {
+        let t = performance.now();
+        poseJointedSkin(skin, transforms, result);
+        best = Math.min(best, performance.now() - t);
+        t = performance.now();
+        solveJointedSeams(skin, transforms, result);
+        bestAlone = Math.min(bestAlone, performance.now() - t);
+      }
+      folds += foldedTriangles(deformation.mesh, poseJointedSkin(skin, transforms, result), Number.MIN_VALUE);
+      whole.push(best);
+      alone.push(bestAlone);
+    }
+  }
+  const sorted = [...whole].sort((a, b) => a - b);
+  return {
+    vertices: deformation.mesh.vertices.length / 2,
+    turns: whole.length,
+    arapFolds,
+    foldsLeft: folds,
+    medianMs: +median(whole).toFixed(2),
+    maxMs: +sorted[sorted.length - 1].toFixed(2),
+    arapAloneMedianMs: +median(alone).toFixed(2),
+    medianOverArapAlone: +(median(whole) / median(alone)).toFixed(1),
+  };
+}
+const folding = foldingFrames();
+
 console.log(JSON.stringify({
   character: 'char1',
   bones: angles.length,
@@ -111,4 +165,5 @@ console.log(JSON.stringify({
   skinWeights: { vertices: small.mesh.vertices.length / 2, medianMs: +median(weightTimes).toFixed(2) },
   refineMesh: { vertices: small.mesh.vertices.length / 2, medianMs: +median(refineTimes).toFixed(2) },
   jointedSkin: { note: 'precomputeJointedSkin once per rig; a frame is poseSkeleton + poseJointedSkin (one solveArap), against LBS on the same mesh', meshes: jointed },
+  jointedFoldingFrames: { note: 'each bone of char1 alone at ±90° whose ARAP solve folds, on the editor\'s mesh: poseJointedSkin whole (untangling included) against solveJointedSeams alone, best of 5 per turn', ...folding },
 }, null, 2));

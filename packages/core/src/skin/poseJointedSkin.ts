@@ -9,7 +9,7 @@ import type { JointedSkin } from './precomputeJointedSkin.ts';
  * Poses a jointed skin: each pinned vertex goes where its bone's transform takes its rest position, and the seam
  * bands are solved by ARAP between them (`solveArap`), band vertices far from every seam that bends in the pose
  * go back with their parts (`settleStillSeams`), and band triangles folded are unfolded where moving band vertices
- * can (`untangleTriangles`; the pins never move). At rest it returns the rest shape exactly.
+ * can (`untangleTriangles`; the pins never move, nor the band vertices settled onto their parts). At rest it returns the rest shape exactly.
  *
  * With `sculpted` (a rest shape an ARAP edit or keyed pins sculpted, see `sculptJointedRest`), each vertex also
  * carries its sculpt, p − rest, turned and scaled by its part's transform: the sculpt moves with the bones and
@@ -26,7 +26,7 @@ export function poseJointedSkin(skin: JointedSkin, transforms: BoneTransforms, o
   if (sculpted && sculpted.length !== skin.arap.rest.length) throw new HoneError('BAD_ARGUMENT', `sculpted rest holds ${sculpted.length / 2} points, the mesh ${skin.arap.rest.length / 2}`);
   const result = solveJointedSeams(skin, transforms, out);
   if (sculpted) carrySculpt(skin, transforms, sculpted, result);
-  untangleTriangles(skin.untangling, result);
+  untangleTriangles(skin.untangling, result, skin.settled);
   return result;
 }
 
@@ -53,7 +53,7 @@ export function solveJointedSeams(skin: JointedSkin, transforms: BoneTransforms,
     targets[2 * i + 1] = transforms[m + 1] * x + transforms[m + 3] * y + transforms[m + 5];
   }
   const solved = solveArap(skin.arap, targets, out);
-  settleStillSeams(skin.seams, labels, boneCount, rest, transforms, solved);
+  settleStillSeams(skin.seams, labels, boneCount, rest, transforms, solved, skin.settled);
   return solved;
 }
 

@@ -28,6 +28,8 @@ export interface JointedSkin {
   readonly untangling: Untangling;
   /** The seams and the band vertices' distances from them (`settleStillSeams`: bands far from a bent seam go with their parts). */
   readonly seams: SeamDistances;
+  /** Scratch for `poseJointedSkin`: per vertex, 1 for the band vertices the last pose settled onto their parts (`settleStillSeams`), which the untangling holds still. */
+  readonly settled: Uint8Array;
 }
 
 /**
@@ -42,15 +44,16 @@ export interface JointedSkin {
  * is one `solveArap` (two back-substitutions), `settleStillSeams` (band vertices far from every seam that bends go
  * with their parts: ARAP alone bent the next joint's band too), then `untangleTriangles` on the band vertices: ARAP
  * does not guarantee against folds, and where a limb turned about a pivot deep in the body presses into it, band
- * triangles fold. Over every single-bone turn by ±45° and ±90° of the shared characters: 207 folded triangles once
- * untangled, against the rigid parts' 5,634; the smooth skin folds none but carries 19 of the 63 limb ends with
- * its bone, this skin all 63.
+ * triangles fold (the band vertices settled onto their parts are held). Over every single-bone turn by ±45° and
+ * ±90° of the shared characters: 8 folded triangles once untangled (3 with every corner pinned), against the
+ * rigid parts' 5,634 and ARAP's own 1,411; none in any limb's turn at ±90°. The smooth skin folds none either but
+ * carries 19 of the 63 limb ends with its bone, this skin all 63.
  * @param mesh The deformation mesh (`refineMesh` of `cdt`), image pixels.
  * @param cdt The contour CDT the skeleton was built on.
  * @param skeleton The skeleton (joints in image pixels, origin top-left, y down).
  * @param hierarchy From `buildBoneHierarchy` on `skeleton`.
  * @param options The bands' reach (`findSeamBands`).
- * @returns The labels, bands, pins, factored systems, untangling, seam distances and a scratch for the pins' targets.
+ * @returns The labels, bands, pins, factored systems, untangling, seam distances, and scratch for the pins' targets and the settled band vertices.
  * @throws HoneError `BAD_ARGUMENT` from `labelSkinParts` (a mesh not linked to `cdt`) or `precomputeArap` (a
  *   mesh piece with fewer than two pins, a singular system).
  * @example const skin = precomputeJointedSkin(deformation, rig.mesh, rig.skeleton, hierarchy); poseJointedSkin(skin, transforms)
@@ -80,5 +83,5 @@ export function precomputeJointedSkinOfParts(mesh: DeformationMesh, labels: Int3
   const untangling = precomputeUntangling(mesh.triangles, mesh.vertices, bands);
   // Distances past BLEND_END reaches are not needed: there a band vertex goes with its part.
   const seams = measureSeamDistances(mesh, labels, bands, hierarchy, options.reach ?? 1.5, (options.minReach ?? 2) * mesh.spacing, BLEND_END);
-  return { labels, bands, pins, boneCount, arap: precomputeArap(mesh, pins), targets: new Float64Array(2 * pins.length), untangling, seams };
+  return { labels, bands, pins, boneCount, arap: precomputeArap(mesh, pins), targets: new Float64Array(2 * pins.length), untangling, seams, settled: new Uint8Array(labels.length) };
 }

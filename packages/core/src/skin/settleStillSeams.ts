@@ -22,9 +22,12 @@ export const BLEND_END = 2;
  * @param rest Rest positions `[x0, y0, ...]`, image pixels.
  * @param transforms Per bone, then the root, 6 numbers each (`poseSkeleton`).
  * @param posed ARAP's solve, same layout as `rest`: the band vertices are moved in place.
+ * @param settled Optional, per mesh vertex: set to 1 for each band vertex put exactly on its part (at least
+ *   `BLEND_END` reaches from every bent seam), 0 for the other band vertices; other vertices are left as they are.
+ *   What `untangleTriangles` must then hold still, so that nothing beyond the blend band moves.
  * @example settleStillSeams(skin.seams, skin.labels, skin.boneCount, skin.arap.rest, transforms, solved)
  */
-export function settleStillSeams(seams: SeamDistances, labels: Int32Array, boneCount: number, rest: Float64Array, transforms: BoneTransforms, posed: Float64Array): void {
+export function settleStillSeams(seams: SeamDistances, labels: Int32Array, boneCount: number, rest: Float64Array, transforms: BoneTransforms, posed: Float64Array, settled?: Uint8Array): void {
   const { pairs, bandVertices, relativeDistance } = seams;
   const bandCount = bandVertices.length;
   const bent: number[] = [];
@@ -41,8 +44,9 @@ export function settleStillSeams(seams: SeamDistances, labels: Int32Array, boneC
   for (let i = 0; i < bandCount; i++) {
     let nearest = Infinity;
     for (const s of bent) nearest = Math.min(nearest, relativeDistance[s * bandCount + i]);
-    if (nearest <= BLEND_START) continue;
     const v = bandVertices[i];
+    if (settled) settled[v] = nearest >= BLEND_END ? 1 : 0;
+    if (nearest <= BLEND_START) continue;
     const m = 6 * (labels[v] >= 0 ? labels[v] : boneCount);
     const x = rest[2 * v];
     const y = rest[2 * v + 1];

@@ -1,5 +1,6 @@
 import { HoneError } from '../errors.ts';
 import { vertexCorners, type VertexCorners } from '../math/vertexCorners.ts';
+import { smoothOutFolds } from './smoothOutFolds.ts';
 
 /** What {@link untangleTriangles} needs of a mesh, computed once (`precomputeUntangling`). */
 export interface Untangling {
@@ -19,6 +20,35 @@ export interface Untangling {
   readonly queuedIn: Int32Array;
   /** Scratch for moving one vertex: its constraint rows (see `Rows`), sized for the vertex with most triangles. */
   readonly rows: Rows;
+  /** What `smoothOutFolds` needs: the rest shape and scratch. */
+  readonly smoothing: FoldSmoothing;
+}
+
+/** The rest shape and scratch of `smoothOutFolds` (part of an {@link Untangling}). */
+export interface FoldSmoothing {
+  /**
+   * Per corner `3·t + i` (vertex v = triangles[3·t + i], then a and b round the triangle), R⁻¹ for its rest edges
+   * R = [a − v, b − v] (columns), 4 numbers [p, q, r, s] = [[p, q], [r, s]], 1/pixels (NaN for a degenerate triangle).
+   */
+  readonly cornerInverse: Float64Array;
+  /** Per triangle, its doubled signed rest area, pixels² (never 0: a degenerate one gets its orientation's sign times the least positive number). */
+  readonly restArea: Float64Array;
+  /** Scratch: per vertex, 1 while the region is being spread (0 between calls). */
+  readonly reached: Uint8Array;
+  /** Scratch: the vertices reached while spreading, one per vertex at most. */
+  readonly spread: Int32Array;
+  /** Scratch: the region's movable vertices. */
+  readonly region: Int32Array;
+  /** Scratch: per vertex, the last sweep of a try in which it moved (`smoothOutFolds`), -1 outside a try. */
+  readonly movedIn: Int32Array;
+  /** Scratch: the region's positions before a try, 2 per region vertex. */
+  readonly saved: Float64Array;
+  /** Scratch: one vertex's cost gradient and Hessian, [gx, gy, hxx, hxy, hyy]. */
+  readonly derivatives: Float64Array;
+  /** Scratch: the posed vertices as `untangleTriangles` got them, 2 per vertex. */
+  readonly input: Float64Array;
+  /** Scratch: the local moves' result, kept while `smoothOutFolds` tries from the input, 2 per vertex. */
+  readonly best: Float64Array;
 }
 
 /**
@@ -51,17 +81,49 @@ export function precomputeUntangling(triangles: Uint32Array, rest: Float64Array,
   for (let e = 0; e < triangles.length; e++) if (triangles[e] >= vertexCount) throw new HoneError('BAD_ARGUMENT', `triangle ${Math.floor(e / 3)} names vertex ${triangles[e]}, the mesh has ${vertexCount}`);
   const orientation = new Float64Array(triangles.length / 3);
   const floor = new Float64Array(triangles.length / 3);
+  const restArea = new Float64Array(triangles.length / 3);
   for (let t = 0; t < orientation.length; t++) {
     const area = doubledArea(rest, triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
     orientation[t] = area < 0 ? -1 : 1;
     floor[t] = minimumShare * Math.abs(area);
+    restArea[t] = area === 0 ? Number.MIN_VALUE : area;
   }
   const corners = vertexCorners(triangles, vertexCount);
   let most = 0;
   for (let v = 0; v < vertexCount; v++) most = Math.max(most, corners.starts[v + 1] - corners.starts[v]);
   const size = most + 4;
   const rows = { gx: new Float64Array(size), gy: new Float64Array(size), gh: new Float64Array(size), gf: new Float64Array(size), chosen: new Float64Array(2) };
-  return { triangles, corners, movable, orientation, floor, queue: new Int32Array(vertexCount), queuedIn: new Int32Array(vertexCount).fill(-1), rows };
+  const smoothing = {
+    cornerInverse: cornerInverses(triangles, rest),
+    restArea,
+    reached: new Uint8Array(vertexCount),
+    spread: new Int32Array(vertexCount),
+    region: new Int32Array(vertexCount),
+    movedIn: new Int32Array(vertexCount).fill(-1),
+    saved: new Float64Array(2 * vertexCount),
+    derivatives: new Float64Array(5),
+    input: new Float64Array(2 * vertexCount),
+    best: new Float64Array(2 * vertexCount),
+  };
+  return { triangles, corners, movable, orientation, floor, queue: new Int32Array(vertexCount), queuedIn: new Int32Array(vertexCount).fill(-1), rows, smoothing };
+}
+
+/** `FoldSmoothing.cornerInverse` of a mesh. */
+function cornerInverses(triangles: Uint32Array, rest: Float64Array): Float64Array {
+  const inverse = new Float64Array(4 * triangles.length);
+  for (let corner = 0; corner < triangles.length; corner++) {
+    const base = corner - (corner % 3);
+    const v = triangles[corner];
+    const a = triangles[base + ((corner - base + 1) % 3)];
+    const b = triangles[base + ((corner - base + 2) % 3)];
+    const r11 = rest[2 * a] - rest[2 * v];
+    const r21 = rest[2 * a + 1] - rest[2 * v + 1];
+    const r12 = rest[2 * b] - rest[2 * v];
+    const r22 = rest[2 * b + 1] - rest[2 * v + 1];
+    const det = r11 * r22 - r12 * r21;
+    inverse.set(det === 0 ? [NaN, NaN, NaN, NaN] : [r22 / det, -r12 / det, -r21 / det, r11 / det], 4 * corner);
+  }
+  return inverse;
 }
 
 /**
@@ -71,16 +133,34 @@ export function precomputeUntangling(triangles: Uint32Array, rest: Float64Array,
  * half-planes, one per incident triangle). Where there is none (the ring around it is itself tangled), it goes to
  * the point within one ring edge that folds the fewest of its triangles, the least area relative to its floor
  * breaking ties (the max-min untangling of Freitag & Plassmann), and only when that folds fewer than where it
- * was. So every move leaves fewer folded triangles around the vertex, or none and every floor kept, and the count
- * of folded triangles never grows. Why by hand: ARAP (`solveArap`) does not guarantee against folds, and no npm
+ * was. So every move leaves fewer folded triangles around the vertex, or none and every floor kept. Where folds
+ * are left (a tangled patch, not one vertex's ring), `smoothOutFolds` relaxes the movable vertices round them
+ * together. The count of folded triangles never grows. Why by hand: ARAP (`solveArap`) does not guarantee against folds, and no npm
  * package untangles a 2D mesh. A frame without folds costs one pass over the triangles' areas.
  * @param untangling From `precomputeUntangling` (its scratch is overwritten).
  * @param posed Posed vertices `[x0, y0, ...]`, image pixels, changed in place.
- * @param maxSweeps Most sweeps. Default 8.
+ * @param held Optional, per vertex: 1 where a movable vertex must stay this time (a jointed skin's band vertices settled onto their parts).
+ * @param maxSweeps Most sweeps of the local moves. Default 8.
  * @returns How many triangles are still folded (their movable vertices could not unfold them).
  * @example untangleTriangles(skin.untangling, posed)
  */
-export function untangleTriangles(untangling: Untangling, posed: Float64Array, maxSweeps = 8): number {
+export function untangleTriangles(untangling: Untangling, posed: Float64Array, held?: Uint8Array, maxSweeps = 8): number {
+  const local = moveFoldedVertices(untangling, posed, held, maxSweeps);
+  if (local === 0) return local;
+  // The local moves can leave a patch more tangled for smoothOutFolds than ARAP left it: try it on what came in
+  // (then the local moves again), and keep whichever leaves fewer folds.
+  const { input, best } = untangling.smoothing;
+  best.set(posed);
+  posed.set(input);
+  const smoothed = smoothOutFolds(untangling, posed, held);
+  const left = smoothed === 0 ? 0 : moveFoldedVertices(untangling, posed, held, maxSweeps);
+  if (left <= local) return left;
+  posed.set(best);
+  return local;
+}
+
+/** The local moves of `untangleTriangles` (saving what came in to `smoothing.input` when anything is folded); returns the folds left. */
+function moveFoldedVertices(untangling: Untangling, posed: Float64Array, held: Uint8Array | undefined, maxSweeps: number): number {
   const { triangles, orientation, movable, queue, queuedIn } = untangling;
   let folded = 0;
   let touched = false;
@@ -92,12 +172,13 @@ export function untangleTriangles(untangling: Untangling, posed: Float64Array, m
       folded++;
       for (let i = 0; i < 3; i++) {
         const v = triangles[3 * t + i];
-        if (movable[v] && queuedIn[v] !== sweep) {
+        if (movable[v] && !held?.[v] && queuedIn[v] !== sweep) {
           queuedIn[v] = sweep;
           queue[queued++] = v;
         }
       }
     }
+    if (sweep === 0 && folded > 0) untangling.smoothing.input.set(posed);
     touched ||= queued > 0;
     if (folded === 0 || queued === 0 || sweep === maxSweeps) break;
     let moved = 0;

@@ -172,12 +172,13 @@ describe('jointed skin on every shared character', () => {
       lines.push(`${c.name} ${own}/${ownRigid}`);
     }
     console.log(`single bones at ±45° and ±90°: folded triangles, jointed / rigid: ${jointedFolds} / ${rigidFolds} (${lines.join(', ')}); limb ends (hand, foot, head) taking 90 % of a 90° turn of their limb's first bone: jointed ${followed} of ${limbs}, smooth ${smoothFollowed}`);
-    // Measured: 63 of 63 (smooth 19); folds 203 against 5,634 (1,376 before the untangling).
+    // Measured: 63 of 63 (smooth 19); folds 8 against 5,634 (1,376 before any untangling, 207 with its local moves
+    // alone, before `smoothOutFolds`). 3 of the 8 have all three corners pinned: no band solve can unfold them.
     expect(followed).toBe(limbs);
-    expect(jointedFolds).toBeLessThan(rigidFolds / 15);
+    expect(jointedFolds).toBeLessThan(rigidFolds / 200);
   });
 
-  it('every limb at ±90°: the untangling moves only band vertices and leaves far fewer folds than ARAP alone (printed)', () => {
+  it('every limb at ±90°: no triangle folds: the untangling moves only band vertices and unfolds every fold ARAP leaves (printed)', () => {
     let turns = 0;
     let arapTurns = 0;
     let untangledTurns = 0;
@@ -206,9 +207,10 @@ describe('jointed skin on every shared character', () => {
       }
     }
     console.log(`every limb at ±90°: ${turns} turns; ARAP alone folds ${arapFolds} triangles in ${arapTurns} turns, untangled ${untangledFolds} in ${untangledTurns}`);
-    // Measured: 615 in 102 of 126 turns, then 82 in 26 (595 and 79 before `settleStillSeams`).
-    expect(untangledFolds).toBeLessThan(arapFolds / 5);
-    expect(untangledTurns).toBeLessThan(arapTurns / 3);
+    // Measured: 615 in 102 of 126 turns, then none (82 in 26 turns with the local moves alone, before
+    // `smoothOutFolds`): at ±90° no limb's turn folds a triangle.
+    expect(arapFolds).toBeGreaterThan(0);
+    expect(untangledFolds).toBe(0);
   });
 
   it('every limb at ±90°: what moves beyond the blend band at the limb\'s joint (twice its band\'s reach from the seam), jointed against smooth (printed)', () => {
