@@ -17,6 +17,7 @@ type Hone = {
   pick(x: number, y: number): { bone: number; pivotJoint: number; tipJoint: number } | null;
   deformed(ids?: number[]): P[] | null;
   nearestVertex(x: number, y: number): number;
+  foldedTriangles(): number | null;
   setLayer(name: string, on: boolean): void;
   deformMode: string;
 };
@@ -109,6 +110,36 @@ describe('deformation', () => {
     await away();
     writeFileSync(resolve(screenshots, 'fk-drag.png'), (await shoot(page)).png);
     await page.keyboard.press('r');
+    expect(errors).toEqual([]);
+  });
+
+  it('FK: no triangle folds when either upper arm or forearm is turned 90° either way (the jointed default)', async () => {
+    // Counterexample met: with the local untangling alone (before smoothOutFolds), the upper arms' turns folded 2, 2,
+    // 11 and 6 triangles (left +90°, left −90°, right +90°, right −90°).
+    const counts: string[] = [];
+    let folded = 0;
+    for (const side of ['left', 'right'] as const) {
+      const { hand, elbow, base, joints } = await arm(side);
+      for (const [from, to] of [[base, elbow], [elbow, hand]]) {
+        for (const degrees of [90, -90]) {
+          await turn({ x: joints[from].x + 0.7 * (joints[to].x - joints[from].x), y: joints[from].y + 0.7 * (joints[to].y - joints[from].y) }, degrees);
+          expect(Math.abs((await hone('pose'))[0].angleDeg!)).toBeGreaterThan(80);
+          const n = (await page.evaluate(() => window.__hone.foldedTriangles()))!;
+          counts.push(`${side} ${from}→${to} ${degrees}°: ${n}`);
+          folded += n;
+          if (side === 'right' && from === base && degrees === 90) {
+            await layers([]);
+            await away();
+            writeFileSync(resolve(screenshots, 'fk-arm-into-body.png'), (await shoot(page)).png);
+            await layers(['contour', 'skeleton']);
+          }
+          await page.keyboard.press('Control+z');
+          expect(await hone('pose')).toHaveLength(0);
+        }
+      }
+    }
+    console.log(`sample's arms turned ±90°, folded triangles: ${counts.join(', ')}`);
+    expect(folded).toBe(0);
     expect(errors).toEqual([]);
   });
 

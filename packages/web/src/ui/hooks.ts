@@ -72,6 +72,18 @@ export function installHooks(app: App): void {
       const list = ids ?? Array.from({ length: v.length / 2 }, (_, i) => i);
       return list.map((i) => ({ x: v[2 * i], y: v[2 * i + 1] }));
     },
+    /** How many deformation triangles are shown folded: their area has the other sign than at rest, or none. */
+    foldedTriangles() {
+      const d = ed.deformation();
+      const v = ed.shown()?.deformed;
+      if (!d || !v) return null;
+      const r = d.mesh.vertices;
+      const t = d.mesh.triangles;
+      const area = (p: ArrayLike<number>, i: number) => (p[2 * t[i + 1]] - p[2 * t[i]]) * (p[2 * t[i + 2] + 1] - p[2 * t[i] + 1]) - (p[2 * t[i + 1] + 1] - p[2 * t[i] + 1]) * (p[2 * t[i + 2]] - p[2 * t[i]]);
+      let folded = 0;
+      for (let i = 0; i < t.length; i += 3) if (!(area(r, i) * area(v, i) > 0)) folded++;
+      return folded;
+    },
     /** The shown deformation vertex nearest to image (x, y). */
     nearestVertex(x: number, y: number) {
       const v = ed.shown()?.deformed;
