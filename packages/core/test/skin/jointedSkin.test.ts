@@ -127,18 +127,33 @@ describe('jointed skin on every shared character', () => {
     }
   });
 
-  it('property: in any compound pose, every pinned vertex lands exactly where its bone takes it (limb ends follow their bones, unlike the smooth skin)', () => {
+  it('property: in any compound pose, every pinned vertex lands exactly where its bone takes it (limb ends follow their bones, unlike the smooth skin), and few triangles fold (printed)', () => {
     const names = [...characters.keys()];
+    const folds = { poses: 0, arap: 0, arapPoses: 0, left: 0, leftPoses: 0 };
     fc.assert(
       fc.property(fc.constantFrom(...names), fc.array(fc.double({ min: -Math.PI / 2, max: Math.PI / 2, noNaN: true }), { minLength: 40, maxLength: 40 }), (name, turns) => {
         const c = characters.get(name)!;
         const B = c.hierarchy.boneHead.length;
         const angles = Float64Array.from({ length: B }, (_, k) => turns[k % turns.length]);
         const { transforms } = poseSkeleton(c.hierarchy, c.rig.skeleton.joints, { angles });
-        expectPinsOnBones(c.jointed, c.mesh.vertices, transforms, poseJointedSkin(c.jointed, transforms));
+        const posed = poseJointedSkin(c.jointed, transforms);
+        expectPinsOnBones(c.jointed, c.mesh.vertices, transforms, posed);
+        const arap = invertedCount(c.mesh.triangles, arapAlone(c.jointed, transforms));
+        const left = invertedCount(c.mesh.triangles, posed);
+        folds.poses++;
+        folds.arap += arap;
+        folds.arapPoses += arap > 0 ? 1 : 0;
+        folds.left += left;
+        folds.leftPoses += left > 0 ? 1 : 0;
       }),
       { numRuns: 40 },
     );
+    console.log(`random compound poses (every bone within ±90°): ${folds.poses} poses; ARAP alone folds ${folds.arap} triangles in ${folds.arapPoses}, untangled ${folds.left} in ${folds.leftPoses}`);
+    // Measured in 9 runs: 0 to 2 left of ARAP's 113 to 302; with the local moves alone (before smoothOutFolds) 39 of
+    // 192 and 15 of 101. What is left lies where pinned part cores box a band in. One-off, 240 poses with every bone
+    // uniform in ±90°: 49 left in 15 poses (5 with every corner pinned); in ±45°, 16 in 14 poses, most of them
+    // slivers (half under 1.2 % of their rest area).
+    expect(folds.left).toBeLessThanOrEqual(Math.max(10, folds.arap / 10));
   });
 
   it('each bone alone at ±45° and ±90°: the limb follows its bone and folds far fewer triangles than the paper\'s rigid parts (printed)', () => {
