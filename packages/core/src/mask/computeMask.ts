@@ -135,9 +135,12 @@ export function computeMask(picture: Picture, options: MaskOptions = {}): MaskRe
     throw new HoneError('NO_FOREGROUND', 'the picture is one flat colour: no character stands out from the background');
   }
   if (method === 'auto' && isOutline(fg, width, height, kept)) return finish(picture, ink(picture, options), 'ink', options);
-  const sheet = method === 'auto' ? sheetOf(picture, kept) : null;
+  // Both tests below ask whether the piece looks photographed: one look serves both.
+  let photographed: boolean | undefined;
+  const looksLikePhoto = () => (photographed ??= looksPhotographed(picture, kept));
+  const sheet = method === 'auto' ? sheetOf(picture, kept, looksLikePhoto) : null;
   if (sheet) return finish(picture, ink(picture, options, sheet), 'ink', options);
-  if (method === 'auto' && !small && isDrawingOnClippedPaper(picture, border, kept)) return finish(picture, ink(picture, options), 'ink', options);
+  if (method === 'auto' && !small && isDrawingOnClippedPaper(picture, border, kept, looksLikePhoto)) return finish(picture, ink(picture, options), 'ink', options);
   return check(picture, fg, kept.area, 'background', options, kept.pieceRuns);
 }
 
@@ -253,8 +256,8 @@ function isOutline(fg: Uint8Array, width: number, height: number, kept: KeptPiec
  * digital margin of about its paper's colour (a canvas widened with a picked colour), has a photo's grain; a flat
  * silhouette has none, and `findPaper` (20 ms on a 1024×1024 silhouette, 90 % of its mask's time) is not run.
  */
-function sheetOf(picture: Picture, piece: LargestPiece): FoundPaper | null {
-  if (!(piece.area >= 0.05 * picture.width * picture.height && looksPhotographed(picture, piece))) return null;
+function sheetOf(picture: Picture, piece: LargestPiece, photographed: () => boolean): FoundPaper | null {
+  if (!(piece.area >= 0.05 * picture.width * picture.height && photographed())) return null;
   return foundPaper(picture);
 }
 
@@ -275,8 +278,8 @@ const DRAWN_STROKE = 0.2;
  * paper showing through (0.85). The ink method closes and fills them (0.99, 0.94, 0.99). A JPEG's ringing makes a
  * sprite look photographed too, but its body is wide.
  */
-function isDrawingOnClippedPaper(picture: Picture, border: { readonly r: number; readonly g: number; readonly b: number }, piece: LargestPiece): boolean {
-  if (Math.min(border.r, border.g, border.b) < CLIPPED_PAPER || !looksPhotographed(picture, piece)) return false;
+function isDrawingOnClippedPaper(picture: Picture, border: { readonly r: number; readonly g: number; readonly b: number }, piece: LargestPiece, photographed: () => boolean): boolean {
+  if (Math.min(border.r, border.g, border.b) < CLIPPED_PAPER || !photographed()) return false;
   const [x0, y0, x1, y1] = piece.box;
   return medianStrokeWidth(piece.mask, picture.width, picture.height, piece.box) < DRAWN_STROKE * Math.max(x1 - x0, y1 - y0);
 }
