@@ -5,7 +5,7 @@ import type { Untangling } from './untangleTriangles.ts';
  * shared characters' folds need 4 (most) to 32 (a head turned 90° about a neck deep in the chest).
  */
 const FIRST_RINGS = 4;
-/** Tries, each with twice the rings of the one before (4, 8, 16, 32). */
+/** Most tries, each with twice the rings of the one before (4, 8, 16, 32), while each undoes some fold. */
 const TRIES = 4;
 /** A try stops once every triangle round the region keeps this share of its rest area (as `untangleTriangles`' floor). */
 const KEPT_SHARE = 0.05;
@@ -71,14 +71,17 @@ export function smoothOutFolds(untangling: Untangling, posed: Float64Array, held
     }
     for (let i = 0; i < size; i++) movedIn[region[i]] = -1;
     const folded = countFolded(untangling, posed);
-    if (folded <= best) {
-      best = folded;
-    } else {
+    if (folded > best) {
       for (let i = 0; i < size; i++) {
         posed[2 * region[i]] = saved[2 * i];
         posed[2 * region[i] + 1] = saved[2 * i + 1];
       }
     }
+    // A try that left as many folds as before ends the search: a wider region helps a patch that is being
+    // untangled, or one the try tangled worse (undone above), not one that is stuck (a sliver between pinned cores:
+    // char1's head turned 40–90° took 43 % fewer vertex moves so, and kept its folds).
+    if (folded === best) break;
+    best = Math.min(best, folded);
   }
   return best;
 }
