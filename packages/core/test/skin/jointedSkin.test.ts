@@ -228,6 +228,39 @@ describe('jointed skin on every shared character', () => {
     expect(untangledFolds).toBe(0);
   });
 
+  it('every limb turned by every 15° within ±90°: what ARAP folds is unfolded but for a few slivers (printed)', () => {
+    let turns = 0;
+    let arapFolds = 0;
+    let left = 0;
+    let largest = 0;
+    for (const c of characters.values()) {
+      const t = c.mesh.triangles;
+      const rest = c.mesh.vertices;
+      const doubled = (q: Float64Array, i: number) => (q[2 * t[i + 1]] - q[2 * t[i]]) * (q[2 * t[i + 2] + 1] - q[2 * t[i] + 1]) - (q[2 * t[i + 1] + 1] - q[2 * t[i] + 1]) * (q[2 * t[i + 2]] - q[2 * t[i]]);
+      for (const k of limbBones(c)) {
+        for (let degrees = -90; degrees <= 90; degrees += 15) {
+          if (degrees === 0) continue;
+          const { transforms } = turned(c, k, (degrees * Math.PI) / 180);
+          arapFolds += invertedCount(t, arapAlone(c.jointed, transforms));
+          const posed = poseJointedSkin(c.jointed, transforms);
+          for (let i = 0; i < t.length; i += 3) {
+            const share = doubled(posed, i) / doubled(rest, i);
+            if (share > 0) continue;
+            left++;
+            largest = Math.max(largest, -share);
+          }
+          turns++;
+        }
+      }
+    }
+    console.log(`every limb every 15° within ±90°: ${turns} turns; ARAP alone folds ${arapFolds} triangles, untangled ${left} (the largest flipped to ${(100 * largest).toFixed(1)} % of its rest area)`);
+    // Measured: 1,533 folded by ARAP, 3 left (slivers: flipped to at most 4.7 % of their rest area); with the local moves alone
+    // (before smoothOutFolds) 202 in 64 of the 756 turns, 194 of them flipped to more than 10 % of their area.
+    expect(arapFolds).toBeGreaterThan(1000);
+    expect(left).toBeLessThanOrEqual(10);
+    expect(largest).toBeLessThan(0.1);
+  });
+
   it('every limb at ±90°: what moves beyond the blend band at the limb\'s joint (twice its band\'s reach from the seam), jointed against smooth (printed)', () => {
     let turns = 0;
     let jointedOver = 0;
