@@ -1,4 +1,5 @@
-// Bench: script time per frame while dragging (FK with the jointed default and with smooth skinning, IK, ARAP), in Chromium, on a 2048×2048 picture.
+// Bench: script time per frame while dragging (FK with the jointed default and with smooth skinning, FK turning an
+// upper arm into the body, IK, ARAP), in Chromium, on a 2048×2048 picture.
 // Run: npx tsx packages/web/e2e/bench-drag.ts   (prints JSON; target ≤ 4 ms per frame)
 import sharp from 'sharp';
 import { writeFileSync } from 'node:fs';
@@ -48,6 +49,7 @@ try {
   }
   await page.evaluate(() => window.__hone.setDeformMode('jointed'));
   await page.evaluate(() => ['contour', 'triangles', 'axis', 'skeleton'].forEach((l) => window.__hone.setLayer(l, ['contour', 'skeleton'].includes(l))));
+  results.push({ mode: 'fk-jointed-into-body', layers: ['contour', 'skeleton'], ...(await dragIntoBody(page, cdp)) });
   results.push({ mode: 'ik', layers: ['contour', 'skeleton'], ...(await dragIK(page, cdp)) });
   results.push({ mode: 'arap', layers: ['contour', 'skeleton'], ...(await dragArap(page, cdp)) });
   console.log(JSON.stringify({ picture: `${size}x${size}`, mesh: rig, targetMs: 4, loadMs, results, consoleErrors: errors }, null, 2));
@@ -89,6 +91,36 @@ async function timedPath(page: Page, cdp: Cdp, from: { x: number; y: number }, p
   const frames = await page.evaluate(() => window.__hone.frameTimes());
   await page.mouse.up();
   return { pressMs: round(pressMs), ...stats(frames, script1 - script0) };
+}
+
+/**
+ * FK, the jointed default: the right upper arm turned from rest to 90° clockwise, down across the body, where ARAP's
+ * seam folds and the untangling works hardest (`smoothOutFolds`), in 120 moves.
+ */
+async function dragIntoBody(page: Page, cdp: Cdp) {
+  await page.keyboard.press('v');
+  const { at, pivot } = await page.evaluate(() => {
+    const h = window.__hone;
+    const sk = h.skeleton()!;
+    const parent = h.hierarchy!.jointParent;
+    const ends = sk.joints.map((j, i) => ({ ...j, i })).filter((j) => j.kind === 0 && parent[j.i] >= 0 && parent[parent[j.i]] >= 0).sort((a, b) => b.x - a.x);
+    const elbow = sk.joints[parent[ends[0].i]];
+    const base = sk.joints[parent[parent[ends[0].i]]];
+    const at = { x: base.x + 0.7 * (elbow.x - base.x), y: base.y + 0.7 * (elbow.y - base.y) };
+    const part = h.pick(at.x, at.y)!;
+    return { at: h.toClient(at.x, at.y), pivot: h.toClient(sk.joints[part.pivotJoint].x, sk.joints[part.pivotJoint].y) };
+  });
+  const r = Math.hypot(at.x - pivot.x, at.y - pivot.y);
+  const a0 = Math.atan2(at.y - pivot.y, at.x - pivot.x);
+  const path = Array.from({ length: 120 }, (_, k) => {
+    const a = a0 + (Math.PI / 2) * ((k + 1) / 120);
+    return { x: pivot.x + r * Math.cos(a), y: pivot.y + r * Math.sin(a) };
+  });
+  const result = await timedPath(page, cdp, at, path);
+  const edits = await page.evaluate(() => (window as unknown as { __hone: { pose: { type: string }[] } }).__hone.pose.map((p) => p.type));
+  if (edits.join() !== 'rotate') throw new Error(`the drag should have committed one rotation, got ${edits}`);
+  await page.keyboard.press('Control+z');
+  return result;
 }
 
 /** IK: the left hand dragged round a circle inside its reach. */
