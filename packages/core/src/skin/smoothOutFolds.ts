@@ -171,9 +171,10 @@ function leastAreaShare({ triangles, corners, smoothing }: Untangling, posed: Fl
 
 /**
  * The cost of v's triangles with v at (x, y); with `derivatives`, also its gradient and Hessian in (x, y), as
- * [gx, gy, hxx, hxy, hyy]. Infinity where a triangle's h(σ) is not positive (a fold while δ = 0).
+ * [gx, gy, hxx, hxy, hyy]. Infinity where a triangle's h(σ) is not positive (a fold while δ = 0). Without
+ * `derivatives`, a partial sum at least `limit` is returned as soon as it is reached (the caller only compares).
  */
-function vertexCost(untangling: Untangling, posed: Float64Array, v: number, x: number, y: number, delta2: number, derivatives: Float64Array | null): number {
+function vertexCost(untangling: Untangling, posed: Float64Array, v: number, x: number, y: number, delta2: number, derivatives: Float64Array | null, limit = Infinity): number {
   const { triangles, corners, smoothing } = untangling;
   const inverse = smoothing.cornerInverse;
   let cost = 0;
@@ -214,7 +215,11 @@ function vertexCost(untangling: Untangling, posed: Float64Array, v: number, x: n
     if (!(h > 0)) return Infinity;
     const top = norm2 + sigma * sigma + 1;
     cost += top / (2 * h);
-    if (!derivatives) continue;
+    if (!derivatives) {
+      // Every term is positive: once past `limit` the sum can only grow.
+      if (cost >= limit) return cost;
+      continue;
+    }
     // cost = top·g(σ) with g = 1/(2h); ∇‖J‖² = 2(|w|²v − Mw); σ is linear in v with gradient (sx, sy).
     const ww = w1 * w1 + w2 * w2;
     const nx = 2 * (ww * x - (m11 * w1 + m12 * w2));
@@ -269,7 +274,7 @@ function relaxVertex(untangling: Untangling, posed: Float64Array, v: number, del
     let length = 1;
     let moved = false;
     for (let halving = 0; halving < HALVINGS; halving++, length /= 2) {
-      if (vertexCost(untangling, posed, v, x + length * dx, y + length * dy, delta2, null) < cost) {
+      if (vertexCost(untangling, posed, v, x + length * dx, y + length * dy, delta2, null, cost) < cost) {
         posed[2 * v] = x + length * dx;
         posed[2 * v + 1] = y + length * dy;
         moved = true;
