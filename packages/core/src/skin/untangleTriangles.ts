@@ -20,15 +20,15 @@ export interface Untangling {
   readonly queuedIn: Int32Array;
   /** Scratch for moving one vertex: its constraint rows (see `Rows`), sized for the vertex with most triangles. */
   readonly rows: Rows;
-  /** What `smoothOutFolds` needs: the rest shape and scratch. */
+  /** What `smoothOutFolds` needs of the rest shape, and its scratch. */
   readonly smoothing: FoldSmoothing;
 }
 
-/** The rest shape and scratch of `smoothOutFolds` (part of an {@link Untangling}). */
+/** What `smoothOutFolds` needs of the rest shape, and its scratch (part of an {@link Untangling}). */
 export interface FoldSmoothing {
   /**
    * Per corner `3·t + i` (vertex v = triangles[3·t + i], then a and b round the triangle), R⁻¹ for its rest edges
-   * R = [a − v, b − v] (columns), 4 numbers [p, q, r, s] = [[p, q], [r, s]], 1/pixels (NaN for a degenerate triangle).
+   * R = [a − v, b − v] (columns), 4 numbers [p, q, r, s] = [[p, q], [r, s]], 1/pixels (not finite for a degenerate triangle).
    */
   readonly cornerInverse: Float64Array;
   /** Per triangle, its doubled signed rest area, pixels² (never 0: a degenerate one gets its orientation's sign times the least positive number). */
@@ -120,8 +120,12 @@ function cornerInverses(triangles: Uint32Array, rest: Float64Array): Float64Arra
     const r21 = rest[2 * a + 1] - rest[2 * v + 1];
     const r12 = rest[2 * b] - rest[2 * v];
     const r22 = rest[2 * b + 1] - rest[2 * v + 1];
+    // A degenerate triangle divides by 0: NaN or infinite entries, which make its cost infinite (never chosen).
     const det = r11 * r22 - r12 * r21;
-    inverse.set(det === 0 ? [NaN, NaN, NaN, NaN] : [r22 / det, -r12 / det, -r21 / det, r11 / det], 4 * corner);
+    inverse[4 * corner] = r22 / det;
+    inverse[4 * corner + 1] = -r12 / det;
+    inverse[4 * corner + 2] = -r21 / det;
+    inverse[4 * corner + 3] = r11 / det;
   }
   return inverse;
 }
@@ -135,8 +139,10 @@ function cornerInverses(triangles: Uint32Array, rest: Float64Array): Float64Arra
  * breaking ties (the max-min untangling of Freitag & Plassmann), and only when that folds fewer than where it
  * was. So every move leaves fewer folded triangles around the vertex, or none and every floor kept. Where folds
  * are left (a tangled patch, not one vertex's ring), `smoothOutFolds` relaxes the movable vertices round them
- * together. The count of folded triangles never grows. Why by hand: ARAP (`solveArap`) does not guarantee against folds, and no npm
- * package untangles a 2D mesh. A frame without folds costs one pass over the triangles' areas.
+ * together, from the posed vertices as they came in, then the local moves run again; whichever of the two results
+ * leaves fewer folds is kept, so the count of folded triangles never grows. Why by hand: ARAP (`solveArap`) does
+ * not guarantee against folds, and no npm package untangles a 2D mesh. A frame without folds costs one pass over
+ * the triangles' areas.
  * @param untangling From `precomputeUntangling` (its scratch is overwritten).
  * @param posed Posed vertices `[x0, y0, ...]`, image pixels, changed in place.
  * @param held Optional, per vertex: 1 where a movable vertex must stay this time (a jointed skin's band vertices settled onto their parts).
