@@ -25,20 +25,22 @@ const EPSILON = 1e-3;
 
 /**
  * Unfolds a tangled patch of a posed mesh, which no single vertex's move undoes (`untangleTriangles` calls it where
- * its local moves leave folds): the movable vertices within a few rings of the folded triangles are relaxed together by simultaneous untangling and smoothing (Escobar, Rodríguez, Montenegro,
- * Montero, González-Yuste 2003), with a size term. Each triangle t costs
+ * its local moves leave folds): the movable vertices within a few rings of the folded triangles are relaxed
+ * together by simultaneous untangling and smoothing (Escobar, Rodríguez, Montenegro, Montero, González-Yuste
+ * 2003), with a size term. Each triangle t costs
  *
  *   (‖Jₜ‖² + σₜ² + 1) / (2·h(σₜ)),   h(σ) = (σ + √(σ² + 4δ²)) / 2,
  *
  * where Jₜ maps its rest edges to its posed ones and σₜ = det Jₜ: the first term is least for a similar triangle,
  * the second for its rest area, and h keeps the cost finite for a folded one (δ > 0 while any is folded), so the
  * relaxation can pass through folds to a state without. Minimised one vertex at a time by damped Newton steps
- * with backtracking. The region starts at `FIRST_RINGS` rings and doubles while a fold is left.
+ * with backtracking. The region starts at `FIRST_RINGS` rings and doubles while folds are left and each try
+ * leaves fewer or more of them than the one before (not as many: then it is stuck).
  *
  * Why: the local moves undo a fold only where one vertex's ring allows it; where a limb turned about a pivot deep
  * in the body presses a band together, a whole patch is tangled and must move as one. Why by hand: no npm package
- * untangles a 2D mesh. A try's result is kept only when it leaves no more folded triangles than before (else the
- * vertices go back), so the count never grows. Pinned (unmovable) vertices never move.
+ * untangles a 2D mesh. A try that leaves more folded triangles than before is undone, so the count never grows.
+ * Unmovable and held vertices never move.
  * @param untangling From `precomputeUntangling` (its scratch is overwritten).
  * @param posed Posed vertices `[x0, y0, ...]`, image pixels, changed in place.
  * @param held Optional, per vertex: 1 where a movable vertex must stay this time.
