@@ -13,6 +13,13 @@ const KEPT_SHARE = 0.05;
 const SETTLED_MOVE = 0.01;
 /** Most Gauss-Seidel sweeps over the region per try. */
 const SWEEPS = 30;
+/**
+ * Most vertex relaxations per call, per mesh vertex: a bound on a frame's cost where folds cannot all go. The
+ * hardest fold a single limb's turn makes on the shared characters (char1's head turned 90°) takes 15 per vertex.
+ * Figures crumpled by every bone turned up to 150° took up to 244–349 ms on char1's 2,915 vertices, 190 ms with
+ * the bound (one-off, noisy); random compound poses within ±90° keep 57 folded triangles of 240 poses, 54 unbounded.
+ */
+const WORK_PER_VERTEX = 30;
 /** Newton steps per vertex per sweep. */
 const NEWTON_STEPS = 3;
 /** Halvings of a Newton step before a vertex gives up for the sweep. */
@@ -40,7 +47,8 @@ const EPSILON = 1e-3;
  * Why: the local moves undo a fold only where one vertex's ring allows it; where a limb turned about a pivot deep
  * in the body presses a band together, a whole patch is tangled and must move as one. Why by hand: no npm package
  * untangles a 2D mesh. A try that leaves more folded triangles than before is undone, so the count never grows.
- * Unmovable and held vertices never move.
+ * Unmovable and held vertices never move. The work is bounded: at most `WORK_PER_VERTEX` vertex relaxations per
+ * mesh vertex in all (a crumpled figure's frame stays under a few hundred milliseconds).
  * @param untangling From `precomputeUntangling` (its scratch is overwritten).
  * @param posed Posed vertices `[x0, y0, ...]`, image pixels, changed in place.
  * @param held Optional, per vertex: 1 where a movable vertex must stay this time.
@@ -52,7 +60,8 @@ export function smoothOutFolds(untangling: Untangling, posed: Float64Array, held
   if (start === 0) return 0;
   let best = start;
   let rings = FIRST_RINGS;
-  for (let attempt = 0; attempt < TRIES && best > 0; attempt++, rings *= 2) {
+  let budget = WORK_PER_VERTEX * (posed.length >> 1);
+  for (let attempt = 0; attempt < TRIES && best > 0 && budget > 0; attempt++, rings *= 2) {
     const size = collectRegion(untangling, posed, rings, held);
     const { region, saved } = untangling.smoothing;
     for (let i = 0; i < size; i++) {
@@ -61,13 +70,14 @@ export function smoothOutFolds(untangling: Untangling, posed: Float64Array, held
     }
     const { movedIn } = untangling.smoothing;
     for (let i = 0; i < size; i++) movedIn[region[i]] = 0;
-    for (let sweep = 1; sweep <= SWEEPS; sweep++) {
+    for (let sweep = 1; sweep <= SWEEPS && budget > 0; sweep++) {
       const least = leastAreaShare(untangling, posed, size);
       if (least >= KEPT_SHARE) break;
       const delta2 = least < EPSILON ? EPSILON * (EPSILON - least) : 0;
       for (let i = 0; i < size; i++) {
         const v = region[i];
         if (isSettled(untangling, v, sweep)) continue;
+        budget--;
         if (relaxVertex(untangling, posed, v, delta2) > SETTLED_MOVE * SETTLED_MOVE) movedIn[v] = sweep;
       }
     }
