@@ -16,8 +16,8 @@ const SWEEPS = 30;
 /**
  * Most vertex relaxations per call, per mesh vertex: a bound on a frame's cost where folds cannot all go. The
  * hardest fold a single limb's turn makes on the shared characters (char1's head turned 90°) takes 15 per vertex.
- * Figures crumpled by every bone turned up to 150° took up to 244–349 ms on char1's 2,915 vertices, 190 ms with
- * the bound (one-off, noisy); random compound poses within ±90° keep 57 folded triangles of 240 poses, 54 unbounded.
+ * Figures crumpled by every bone turned up to 150° took up to 244–349 ms on char1's 2,915 vertices, 104–190 ms with
+ * the bound (`bench/jointedFolds.report.ts`, noisy); 240 compound poses within ±90° keep 58 folded triangles, 54 unbounded.
  */
 const WORK_PER_VERTEX = 30;
 /** Newton steps per vertex per sweep. */
@@ -164,6 +164,8 @@ function collectRegion(untangling: Untangling, posed: Float64Array, rings: numbe
     reached[spread[s]] = 0;
     if (movable[spread[s]] && !held?.[spread[s]]) region[size++] = spread[s];
   }
+  // Relaxed in vertex-id order, not in the order the rings reached them: the results measured (every limb at ±90°
+  // unfolded) were with this order, and Gauss–Seidel's outcome on a tangle depends on it.
   region.subarray(0, size).sort();
   return size;
 }

@@ -150,9 +150,9 @@ describe('jointed skin on every shared character', () => {
     );
     console.log(`random compound poses (every bone within ±90°): ${folds.poses} poses; ARAP alone folds ${folds.arap} triangles in ${folds.arapPoses}, untangled ${folds.left} in ${folds.leftPoses}`);
     // Measured in 9 runs: 0 to 2 left of ARAP's 113 to 302; with the local moves alone (before smoothOutFolds) 39 of
-    // 192 and 15 of 101. What is left lies where pinned part cores box a band in. One-off, 240 poses with every bone
-    // uniform in ±90°: 57 left in 22 poses (450 in 115 before); in ±45°, 16 in 14 poses (90 in 32), most of them
-    // slivers (half under 1.2 % of their rest area).
+    // 192 and 15 of 101. What is left lies where pinned part cores box a band in. Over 240 seeded poses with every
+    // bone uniform in ±90° (bench/jointedFolds.report.ts): 58 left in 21 poses (450 in 115 before); in ±45°, 16 in
+    // 14 poses (90 in 32), most of them slivers.
     expect(folds.left).toBeLessThanOrEqual(Math.max(10, folds.arap / 10));
   });
 
