@@ -1,3 +1,4 @@
+import { foldedTriangles } from '../../../core/src/export/foldedTriangles.ts';
 import { rigCounts } from './chrome.ts';
 import { toScreen } from '../render/view.ts';
 import type { App } from './App.ts';
@@ -77,12 +78,7 @@ export function installHooks(app: App): void {
       const d = ed.deformation();
       const v = ed.shown()?.deformed;
       if (!d || !v) return null;
-      const r = d.mesh.vertices;
-      const t = d.mesh.triangles;
-      const area = (p: ArrayLike<number>, i: number) => (p[2 * t[i + 1]] - p[2 * t[i]]) * (p[2 * t[i + 2] + 1] - p[2 * t[i] + 1]) - (p[2 * t[i + 1] + 1] - p[2 * t[i] + 1]) * (p[2 * t[i + 2]] - p[2 * t[i]]);
-      let folded = 0;
-      for (let i = 0; i < t.length; i += 3) if (!(area(r, i) * area(v, i) > 0)) folded++;
-      return folded;
+      return foldedTriangles(d.mesh, v, Number.MIN_VALUE);
     },
     /** The shown deformation vertex nearest to image (x, y). */
     nearestVertex(x: number, y: number) {
